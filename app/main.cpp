@@ -1,0 +1,92 @@
+// drycell: run a case file, check it, or list the effects a scene can compose.
+//   drycell run CASE.toml [--out DIR] [--threads N] [--quiet]
+//   drycell check CASE.toml
+//   drycell effects
+// Exit codes: 0 success, 1 a state did not reach equilibrium or went unstable,
+// 2 bad input (the message names file, key and reason).
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <omp.h>
+#include <unistd.h>
+
+#include "io/case_runner.hpp"
+#include "io/scene.hpp"
+#include "model/registry.hpp"
+
+namespace {
+
+int cmd_run(const std::string& case_path, std::string out, int threads, bool quiet) {
+  using namespace drycell;
+  const Scene sc = load_scene(case_path);
+  if (threads > 0) omp_set_num_threads(threads);
+  if (out.empty()) out = "runs/" + sc.name;
+  RunOptions opt;
+  opt.out_dir = out;
+  const bool tty = !quiet && isatty(fileno(stderr));
+  auto last = std::chrono::steady_clock::now();
+  if (tty) {
+    opt.progress = [&](double x, long step, double t, double dist) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last < std::chrono::milliseconds(500)) return;
+      last = now;
+      std::fprintf(stderr, "\r%s  X/X0 %.2f  step %9ld  t %.3e s  distance to equilibrium %9.3g   ",
+                   sc.name.c_str(), x, step, t, dist);
+    };
+  }
+  const SceneResult res = run_scene(sc, opt);
+  if (tty) std::fprintf(stderr, "\n");
+  if (!quiet) {
+    for (const auto& r : res.states)
+      std::printf("%s X/X0=%.2f: %s after %ld steps (%.3g s simulated, %.1f s wall); A/A0 %.4f P/P0 %.4f "
+                  "measured X/X0 %.3f\n",
+                  sc.name.c_str(), r.result.x_nominal, r.result.stop_reason.c_str(), r.result.steps,
+                  r.result.sim_time, r.result.wall_time, r.all.A, r.all.P, r.all.x_measured);
+    std::printf("results in %s\n", out.c_str());
+  }
+  for (const auto& r : res.states)
+    if (r.result.diag.unstable) std::fprintf(stderr, "drycell: unstable: %s\n", r.result.diag.message.c_str());
+  return res.all_equilibrium && res.states.size() == sc.states.size() ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"DryCell: 2-D SPH-DEM plant tissue drying (Karunasena et al. 2015)"};
+  app.require_subcommand(1);
+  std::string case_path, out;
+  int threads = 0;
+  bool quiet = false;
+  auto* run = app.add_subcommand("run", "run a case file");
+  run->add_option("case", case_path, "case file (.toml)")->required();
+  run->add_option("--out", out, "output folder (default runs/<case name>)");
+  run->add_option("--threads", threads, "OpenMP threads (default: all cores)");
+  run->add_flag("--quiet", quiet, "no progress or summary lines");
+  auto* check = app.add_subcommand("check", "validate a case file and exit");
+  check->add_option("case", case_path, "case file (.toml)")->required();
+  app.add_subcommand("effects", "list the effects a case file can name");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*run) return cmd_run(case_path, out, threads, quiet);
+    if (*check) {
+      const auto sc = drycell::load_scene(case_path);
+      std::printf("%s: ok (%s, %zu states, %zu effects)\n", case_path.c_str(), sc.scene_kind.c_str(),
+                  sc.states.size(), sc.effects_fresh.size());
+      return 0;
+    }
+    for (const auto& e : drycell::effect_registry()) {
+      std::string deps;
+      for (const auto& d : e.requires_) deps += (deps.empty() ? " (needs " : ", ") + d;
+      std::printf("%-24s %s%s\n", e.name.c_str(), e.summary.c_str(), deps.empty() ? "" : (deps + ")").c_str());
+    }
+    return 0;
+  } catch (const drycell::CaseError& e) {
+    std::fprintf(stderr, "drycell: %s\n", e.what().c_str());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "drycell: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,5 @@
+file(GLOB IO_SOURCES CONFIGURE_DEPENDS *.cpp)
+add_library(drycell_io STATIC ${IO_SOURCES})
+target_include_directories(drycell_io PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(drycell_io PUBLIC drycell_model tomlplusplus::tomlplusplus)
+target_compile_definitions(drycell_io PRIVATE DRYCELL_GIT_REV="${DRYCELL_GIT_REV}")

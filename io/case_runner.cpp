@@ -1,0 +1,309 @@
+#include "case_runner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <numbers>
+#include <omp.h>
+#include <sstream>
+
+#include "atomic_file.hpp"
+#include "json.hpp"
+#include "model/geometry.hpp"
+#include "snapshot.hpp"
+
+#ifndef DRYCELL_GIT_REV
+#define DRYCELL_GIT_REV "unknown"
+#endif
+
+namespace drycell {
+namespace fs = std::filesystem;
+
+std::string git_revision() { return DRYCELL_GIT_REV; }
+
+std::string state_folder_name(double x) {
+  std::ostringstream o;
+  o << "state_" << std::fixed << std::setprecision(2) << x;
+  return o.str();
+}
+
+namespace {
+
+// Collects time-series rows while a state runs.
+class SeriesObserver final : public RunObserver {
+ public:
+  SeriesObserver(const RunOptions& opt, double x) : opt_(opt), x_(x) {
+    rows_ << "step,time_s,dt_s,x_over_x0_target,mean_A_m2,mean_P_m,mean_D_m,mean_R,mean_EL,mean_C,"
+             "mean_pressure_Pa,pressure_residual,fluid_mass_kg,kinetic_energy_J,v_rms_m_s,"
+             "consistency_interior,consistency_all,eq_distance\n";
+    rows_ << std::setprecision(9);
+  }
+  void sample(const Simulation& sim, const SystemMetrics& m, const EquilibriumReport& eq, double dt) override {
+    const State& s = sim.state();
+    const MeanShape ms = mean_shape(m);
+    double ci = 0, ca = 0;
+    int ni = 0;
+    for (const auto& c : m.cells) {
+      if (std::isfinite(c.consistency.mean_interior)) ci += c.consistency.mean_interior, ++ni;
+      ca += c.consistency.mean_all;
+    }
+    rows_ << s.step << "," << s.time << "," << dt << "," << s.cells[0].x_over_x0 << "," << ms.A << "," << ms.P
+          << "," << ms.D << "," << ms.R << "," << ms.EL << "," << ms.C << "," << m.mean_pressure << ","
+          << m.mean_residual << "," << m.fluid_mass << "," << m.kinetic_energy << "," << m.v_rms << ","
+          << (ni ? ci / ni : NAN) << "," << ca / m.cells.size() << "," << eq.distance << "\n";
+  }
+  void progress(const Simulation& sim, double distance) override {
+    if (opt_.progress) opt_.progress(x_, sim.state().step, sim.state().time, distance);
+  }
+  std::string csv() const { return rows_.str(); }
+
+ private:
+  const RunOptions& opt_;
+  double x_;
+  std::ostringstream rows_;
+};
+
+std::string cells_csv(const State& s, const SystemMetrics& m, const SystemMetrics* fresh) {
+  std::ostringstream o;
+  o << std::setprecision(9);
+  o << "cell,slot,on_boundary,A_m2,P_m,D_m,R,major_m,minor_m,EL,C,A_over_A0,P_over_P0,D_over_D0,R_over_R0,"
+       "EL_over_EL0,C_over_C0,pressure_Pa,fluid_mass_kg,x_over_x0_measured,Z_m,consistency_interior_mean,"
+       "consistency_interior_min,consistency_interior_max,consistency_all_mean,consistency_all_min,"
+       "consistency_all_max,n_interior\n";
+  for (size_t k = 0; k < m.cells.size(); ++k) {
+    const auto& c = m.cells[k];
+    const Shape& a = c.shape;
+    const Shape b = fresh ? fresh->cells[k].shape : a;
+    const double M0 = fresh ? fresh->cells[k].fluid_mass : c.fluid_mass;
+    o << k << "," << s.cells[k].slot << "," << (s.cells[k].on_boundary ? 1 : 0) << "," << a.A << "," << a.P
+      << "," << a.D << "," << a.R << "," << a.major << "," << a.minor << "," << a.EL << "," << a.C << ","
+      << a.A / b.A << "," << a.P / b.P << "," << a.D / b.D << "," << a.R / b.R << "," << a.EL / b.EL << ","
+      << a.C / b.C << "," << c.pressure << "," << c.fluid_mass << "," << c.fluid_mass / M0 << "," << c.Z << ","
+      << c.consistency.mean_interior << "," << c.consistency.min_interior << "," << c.consistency.max_interior
+      << "," << c.consistency.mean_all << "," << c.consistency.min_all << "," << c.consistency.max_all << ","
+      << c.consistency.n_interior << "\n";
+  }
+  return o.str();
+}
+
+struct ConsistencySummary {
+  double interior_mean = 0, interior_min = 0, interior_max = 0, all_mean = 0, all_min = 0, all_max = 0;
+};
+
+ConsistencySummary summarise_consistency(const SystemMetrics& m) {
+  ConsistencySummary c;
+  c.interior_min = c.all_min = INFINITY;
+  c.interior_max = c.all_max = -INFINITY;
+  int ni = 0;
+  for (const auto& cm : m.cells) {
+    const auto& k = cm.consistency;
+    c.all_mean += k.mean_all / m.cells.size();
+    c.all_min = std::min(c.all_min, k.min_all);
+    c.all_max = std::max(c.all_max, k.max_all);
+    if (k.n_interior) {
+      c.interior_mean += k.mean_interior;
+      ++ni;
+      c.interior_min = std::min(c.interior_min, k.mean_interior);
+      c.interior_max = std::max(c.interior_max, k.mean_interior);
+    }
+  }
+  c.interior_mean = ni ? c.interior_mean / ni : NAN;
+  if (!ni) c.interior_min = c.interior_max = NAN;
+  return c;
+}
+
+void normalised_json(Json& j, const std::string& key, const Normalised& n) {
+  j.begin_object(key)
+      .field("cells", n.n_cells)
+      .field("A_over_A0", n.A)
+      .field("D_over_D0", n.D)
+      .field("P_over_P0", n.P)
+      .field("R_over_R0", n.R)
+      .field("EL_over_EL0", n.EL)
+      .field("C_over_C0", n.C)
+      .field("x_over_x0_measured", n.x_measured)
+      .end_object();
+}
+
+std::string state_summary(const Scene& sc, const State& s, const StateRecord& rec, const std::vector<std::string>& effects,
+                          long neighbour_builds) {
+  const StateResult& r = rec.result;
+  const MeanShape& ms = rec.mean;
+  const ConsistencySummary cs = summarise_consistency(r.final);
+  Json j;
+  j.begin_object();
+  j.field("case", sc.name).field("case_file", sc.case_file).field("material", sc.material.name);
+  j.field("scene", sc.scene_kind).field("wall_particles_per_side", sc.layout.per_side);
+  j.begin_array("effects");
+  for (const auto& e : effects) j.item(e);
+  j.end_array();
+  j.field("particles", s.p.size()).field("fluid_particles", s.n_fluid()).field("wall_particles", s.n_wall());
+  j.field("cells", static_cast<long>(s.cells.size()));
+  j.field("x_over_x0_nominal", r.x_nominal).field("x_over_x0_measured", rec.all.x_measured);
+  j.field("reading", sc.drying.reading == DryingReading::TurgorControlled ? "turgor_controlled" : "prescribed_moisture");
+  j.field("steps", r.steps).field("simulated_time_s", r.sim_time).field("wall_time_s", r.wall_time);
+  j.field("threads", omp_get_max_threads()).field("git_revision", git_revision());
+  j.field("equilibrium", r.equilibrium).field("stop_reason", r.stop_reason);
+  if (r.diag.unstable) {
+    j.begin_object("diagnostic")
+        .field("check", r.diag.check)
+        .field("step", r.diag.step)
+        .field("time_s", r.diag.time)
+        .field("cell", r.diag.cell)
+        .field("particle", r.diag.particle)
+        .field("value", r.diag.value)
+        .field("message", r.diag.message)
+        .end_object();
+  }
+  j.begin_object("equilibrium_distance")
+      .field("pressure", r.eq.pressure)
+      .field("mass", r.eq.mass)
+      .field("area", r.eq.area)
+      .field("speed", r.eq.speed)
+      .field("max", r.eq.distance)
+      .end_object();
+  j.begin_object("equilibrium_criteria")
+      .field("window_s", sc.run.eq.window)
+      .field("windows", sc.run.eq.windows)
+      .field("pressure_tol", sc.run.eq.pressure_tol)
+      .field("mass_tol", sc.run.eq.mass_tol)
+      .field("area_tol", sc.run.eq.area_tol)
+      .field("speed_tol_m_s", sc.run.eq.speed_tol)
+      .end_object();
+  j.begin_object("time_step")
+      .field("dt_min_s", r.dt_min)
+      .field("dt_max_s", r.dt_max)
+      .field("stability_limit_s", r.dt_limit)
+      .field("limited_by", r.dt_limiter)
+      .end_object();
+  j.field("neighbour_list_builds", neighbour_builds);
+  j.begin_object("final")
+      .field("mean_A_m2", ms.A)
+      .field("mean_P_m", ms.P)
+      .field("mean_D_m", ms.D)
+      .field("mean_R", ms.R)
+      .field("mean_EL", ms.EL)
+      .field("mean_C", ms.C)
+      .field("mean_pressure_Pa", r.final.mean_pressure)
+      .field("pressure_residual", r.final.mean_residual)
+      .field("fluid_mass_kg", r.final.fluid_mass)
+      .field("wall_mass_kg", r.final.wall_mass)
+      .field("kinetic_energy_J", r.final.kinetic_energy)
+      .field("v_rms_m_s", r.final.v_rms)
+      .field("consistency_error", cs.interior_mean)
+      .field("consistency_measure", "mean over fluid particles with full support (2h inside the wall) of sum_j V_j W_ij - 1")
+      .field("consistency_interior_cell_min", cs.interior_min)
+      .field("consistency_interior_cell_max", cs.interior_max)
+      .field("consistency_all_mean", cs.all_mean)
+      .field("consistency_all_particle_min", cs.all_min)
+      .field("consistency_all_particle_max", cs.all_max)
+      .end_object();
+  normalised_json(j, "normalised_all_cells", rec.all);
+  normalised_json(j, "normalised_interior_cells", rec.interior);
+  j.end_object();
+  return j.str();
+}
+
+std::string sweep_header() {
+  return "x_over_x0_nominal,x_over_x0_measured,A_over_A0,D_over_D0,P_over_P0,R_over_R0,EL_over_EL0,C_over_C0,"
+         "interior_A_over_A0,interior_D_over_D0,interior_P_over_P0,interior_R_over_R0,interior_EL_over_EL0,"
+         "interior_C_over_C0,mean_pressure_Pa,pressure_residual,consistency_interior,consistency_all,steps,"
+         "simulated_time_s,wall_time_s,equilibrium,stop_reason\n";
+}
+
+std::string sweep_row(const StateRecord& r) {
+  std::ostringstream o;
+  o << std::setprecision(9);
+  const auto cs = summarise_consistency(r.result.final);
+  const Normalised &a = r.all, &i = r.interior;
+  o << r.result.x_nominal << "," << a.x_measured << "," << a.A << "," << a.D << "," << a.P << "," << a.R << ","
+    << a.EL << "," << a.C << "," << i.A << "," << i.D << "," << i.P << "," << i.R << "," << i.EL << "," << i.C
+    << "," << r.result.final.mean_pressure << "," << r.result.final.mean_residual << "," << cs.interior_mean
+    << "," << cs.all_mean << "," << r.result.steps << "," << r.result.sim_time << "," << r.result.wall_time << ","
+    << (r.result.equilibrium ? 1 : 0) << "," << r.result.stop_reason << "\n";
+  return o.str();
+}
+
+}  // namespace
+
+SceneResult run_scene(const Scene& sc, const RunOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  fs::create_directories(opt.out_dir);
+  State s = build_state(sc.material, sc.layout);
+  update_cell_geometry(s);
+  s.D_setup = 0;
+  for (const auto& c : s.cells) s.D_setup += std::sqrt(4.0 * c.area / std::numbers::pi) / s.cells.size();
+
+  SceneResult out;
+  SystemMetrics fresh;
+  std::string sweep = sweep_header();
+  double x_prev = 1.0;
+  for (size_t k = 0; k < sc.states.size(); ++k) {
+    const double x = sc.states[k];
+    const auto& effects = x >= 1.0 ? sc.effects_fresh : sc.effects_dried;
+    Simulation sim(std::move(s), effects);
+    SeriesObserver obs(opt, x);
+    DryingControl dry = sc.drying;
+    if (x >= 1.0) dry.ramp_time = 0;  // the fresh state starts from the set-up
+    StateRecord rec;
+    rec.result = run_state(sim, x_prev, x, dry, sc.run, &obs);
+    const long builds = sim.neighbours().builds();
+    s = std::move(sim.state());
+    if (k == 0) {
+      fresh = rec.result.final;
+      record_fresh_reference(s);
+    }
+    rec.all = normalise(rec.result.final, fresh, s, false);
+    rec.interior = normalise(rec.result.final, fresh, s, true);
+    rec.mean = mean_shape(rec.result.final);
+    rec.folder = (fs::path(opt.out_dir) / state_folder_name(x)).string();
+    fs::create_directories(rec.folder);
+    const std::string base = rec.folder + "/";
+    atomic_write(base + "timeseries.csv", obs.csv());
+    const std::string tag = sc.name + " X/X0=" + std::to_string(x);
+    if (rec.result.diag.unstable) {
+      // Nothing unstable is written as a result: only the diagnostic state.
+      atomic_write(base + "unstable.xyz", snapshot_extxyz(s, tag + " " + rec.result.diag.message));
+      fs::remove(base + "cells.csv");
+      fs::remove(base + "final.xyz");
+      fs::remove(base + "final.vtk");
+    } else {
+      atomic_write(base + "cells.csv", cells_csv(s, rec.result.final, k == 0 ? nullptr : &fresh));
+      atomic_write(base + "final.xyz", snapshot_extxyz(s, tag));
+      atomic_write(base + "final.vtk", snapshot_vtk(s, tag));
+    }
+    atomic_write(base + "summary.json", state_summary(sc, s, rec, effects, builds));
+    sweep += sweep_row(rec);
+    out.all_equilibrium = out.all_equilibrium && rec.result.equilibrium;
+    const bool failed = !rec.result.equilibrium;
+    out.states.push_back(std::move(rec));
+    if (failed && (sc.stop_on_failure || k == 0)) break;  // no fresh reference, no dried states
+    x_prev = x;
+  }
+  out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  atomic_write(opt.out_dir + "/sweep.csv", sweep);
+  Json j;
+  j.begin_object();
+  j.field("case", sc.name).field("case_file", sc.case_file).field("material", sc.material.name);
+  j.field("git_revision", git_revision()).field("threads", omp_get_max_threads());
+  j.field("wall_time_s", out.wall_time).field("all_equilibrium", out.all_equilibrium);
+  j.begin_array("states");
+  for (const auto& r : out.states) {
+    j.begin_object()
+        .field("x_over_x0_nominal", r.result.x_nominal)
+        .field("x_over_x0_measured", r.all.x_measured)
+        .field("folder", fs::path(r.folder).filename().string())
+        .field("equilibrium", r.result.equilibrium)
+        .field("stop_reason", r.result.stop_reason)
+        .field("steps", r.result.steps)
+        .field("wall_time_s", r.result.wall_time)
+        .end_object();
+  }
+  j.end_array();
+  j.end_object();
+  atomic_write(opt.out_dir + "/summary.json", j.str());
+  return out;
+}
+
+}  // namespace drycell

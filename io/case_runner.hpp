@@ -1,0 +1,42 @@
+#pragma once
+// Runs a scene state by state and writes its run folder:
+//   OUT/summary.json             the case and every state in brief
+//   OUT/sweep.csv                one row per state (normalised metrics ...)
+//   OUT/state_<X>/summary.json   the state in full
+//   OUT/state_<X>/timeseries.csv measurements during the run
+//   OUT/state_<X>/cells.csv      final per-cell measurements
+//   OUT/state_<X>/final.xyz|vtk  final particles (OVITO | ParaView)
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "model/normalise.hpp"
+#include "model/run_state.hpp"
+#include "scene.hpp"
+
+namespace drycell {
+
+struct RunOptions {
+  std::string out_dir;
+  // Called often with (state X/X0, step, simulated time, distance to equilibrium).
+  std::function<void(double, long, double, double)> progress;
+};
+
+struct StateRecord {
+  StateResult result;
+  Normalised all, interior;
+  MeanShape mean;
+  std::string folder;
+};
+
+struct SceneResult {
+  std::vector<StateRecord> states;
+  bool all_equilibrium = true;
+  double wall_time = 0;
+};
+
+SceneResult run_scene(const Scene& sc, const RunOptions& opt);
+std::string state_folder_name(double x);
+std::string git_revision();
+
+}  // namespace drycell

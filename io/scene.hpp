@@ -1,0 +1,38 @@
+#pragma once
+// A scene is a validated case file: everything a run needs, typed.
+#include <string>
+#include <vector>
+
+#include "model/drying.hpp"
+#include "model/geometry.hpp"
+#include "model/material.hpp"
+#include "model/run_state.hpp"
+
+namespace drycell {
+
+struct Scene {
+  std::string name;
+  std::string description;
+  std::string case_file;      // path as given
+  std::string material_file;  // resolved path
+  Material material;
+  std::string scene_kind;     // single_cell | tissue
+  Layout layout;
+  std::vector<double> states; // X/X0, first is 1.0, decreasing
+  DryingControl drying;
+  bool stop_on_failure = true;
+  RunControl run;
+  std::vector<std::string> effects_fresh;  // composed for X/X0 = 1
+  std::vector<std::string> effects_dried;  // composed for X/X0 < 1
+};
+
+// Thrown for any problem in a case or material file: file, key and reason.
+struct CaseError {
+  std::string file, key, reason;
+  std::string what() const { return file + ": " + key + ": " + reason; }
+};
+
+Scene load_scene(const std::string& case_path);
+Material load_material(const std::string& path);
+
+}  // namespace drycell

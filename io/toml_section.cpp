@@ -1,0 +1,127 @@
+#include "toml_section.hpp"
+
+#include <cmath>
+
+namespace drycell {
+
+void Section::fail(const std::string& key, const std::string& reason) const {
+  throw CaseError{file_, path(key), reason};
+}
+
+const toml::node* Section::node(const std::string& key, bool required) {
+  used_.insert(key);
+  const toml::node* n = t_ ? t_->get(key) : nullptr;
+  if (!n && required) fail(key, "missing (required)");
+  return n;
+}
+
+Section Section::sub(const std::string& key, bool required) {
+  const toml::node* n = node(key, required);
+  if (!n) return Section(nullptr, file_, path(key));
+  if (!n->is_table()) fail(key, "must be a table");
+  return Section(n->as_table(), file_, path(key));
+}
+
+double Section::number(const std::string& key, std::optional<double> fallback) {
+  const toml::node* n = node(key, !fallback.has_value());
+  if (!n) return *fallback;
+  std::optional<double> v = n->value<double>();
+  if (!n->is_number() || !v) fail(key, "must be a number");
+  if (!std::isfinite(*v)) fail(key, "must be finite");
+  return *v;
+}
+
+double Section::positive(const std::string& key, std::optional<double> fallback) {
+  const double v = number(key, fallback);
+  if (!(v > 0)) fail(key, "must be positive (got " + std::to_string(v) + ")");
+  return v;
+}
+
+long Section::integer(const std::string& key, std::optional<long> fallback, long min) {
+  const toml::node* n = node(key, !fallback.has_value());
+  if (!n) return *fallback;
+  if (!n->is_integer()) fail(key, "must be an integer");
+  const long v = static_cast<long>(*n->value<int64_t>());
+  if (v < min) fail(key, "must be at least " + std::to_string(min) + " (got " + std::to_string(v) + ")");
+  return v;
+}
+
+bool Section::boolean(const std::string& key, std::optional<bool> fallback) {
+  const toml::node* n = node(key, !fallback.has_value());
+  if (!n) return *fallback;
+  if (!n->is_boolean()) fail(key, "must be true or false");
+  return *n->value<bool>();
+}
+
+std::string Section::text(const std::string& key, std::optional<std::string> fallback) {
+  const toml::node* n = node(key, !fallback.has_value());
+  if (!n) return *fallback;
+  if (!n->is_string()) fail(key, "must be a string");
+  return *n->value<std::string>();
+}
+
+std::string Section::choice(const std::string& key, const std::vector<std::string>& allowed,
+                            std::optional<std::string> fallback) {
+  const std::string v = text(key, fallback);
+  for (const auto& a : allowed)
+    if (a == v) return v;
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  fail(key, "unknown value '" + v + "' (one of: " + list + ")");
+}
+
+std::vector<double> Section::numbers(const std::string& key, std::optional<std::vector<double>> fallback) {
+  const toml::node* n = node(key, !fallback.has_value());
+  if (!n) return *fallback;
+  if (!n->is_array()) fail(key, "must be an array of numbers");
+  std::vector<double> out;
+  for (const auto& e : *n->as_array()) {
+    if (!e.is_number()) fail(key, "must be an array of numbers");
+    out.push_back(*e.value<double>());
+  }
+  return out;
+}
+
+std::vector<long> Section::integers(const std::string& key, std::optional<std::vector<long>> fallback) {
+  const toml::node* n = node(key, !fallback.has_value());
+  if (!n) return *fallback;
+  if (!n->is_array()) fail(key, "must be an array of integers");
+  std::vector<long> out;
+  for (const auto& e : *n->as_array()) {
+    if (!e.is_integer()) fail(key, "must be an array of integers");
+    out.push_back(static_cast<long>(*e.value<int64_t>()));
+  }
+  return out;
+}
+
+std::vector<std::string> Section::texts(const std::string& key) {
+  const toml::node* n = node(key, true);
+  if (!n->is_array()) fail(key, "must be an array of strings");
+  std::vector<std::string> out;
+  for (const auto& e : *n->as_array()) {
+    if (!e.is_string()) fail(key, "must be an array of strings");
+    out.push_back(*e.value<std::string>());
+  }
+  return out;
+}
+
+double Section::parameter(const std::string& key) {
+  const toml::node* n = node(key, true);
+  if (n->is_number()) return number(key);
+  if (!n->is_table()) fail(key, "must be a number or a table {value, unit, source}");
+  Section p(n->as_table(), file_, path(key));
+  const double v = p.number("value");
+  p.text("unit", "");
+  p.text("source", "");
+  p.text("note", "");
+  p.finish();
+  return v;
+}
+
+void Section::finish() const {
+  if (!t_) return;
+  for (const auto& [k, v] : *t_)
+    if (!used_.count(std::string(k.str()))) throw CaseError{file_, path(std::string(k.str())), "unknown key"};
+}
+
+}  // namespace drycell

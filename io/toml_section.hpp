@@ -1,0 +1,45 @@
+#pragma once
+// Typed, checked access to one table of a TOML file. Every key read is
+// remembered; finish() rejects keys nobody asked for (typos are errors).
+#include <optional>
+#include <set>
+#include <string>
+#include <toml++/toml.h>
+#include <vector>
+
+#include "scene.hpp"
+
+namespace drycell {
+
+class Section {
+ public:
+  Section(const toml::table* t, std::string file, std::string prefix)
+      : t_(t), file_(std::move(file)), prefix_(std::move(prefix)) {}
+
+  bool present(const std::string& key) const { return t_ && t_->contains(key); }
+  Section sub(const std::string& key, bool required);
+  double number(const std::string& key, std::optional<double> fallback = std::nullopt);
+  double positive(const std::string& key, std::optional<double> fallback = std::nullopt);
+  long integer(const std::string& key, std::optional<long> fallback = std::nullopt, long min = 1);
+  bool boolean(const std::string& key, std::optional<bool> fallback = std::nullopt);
+  std::string text(const std::string& key, std::optional<std::string> fallback = std::nullopt);
+  std::string choice(const std::string& key, const std::vector<std::string>& allowed,
+                     std::optional<std::string> fallback = std::nullopt);
+  std::vector<double> numbers(const std::string& key, std::optional<std::vector<double>> fallback = std::nullopt);
+  std::vector<long> integers(const std::string& key, std::optional<std::vector<long>> fallback = std::nullopt);
+  std::vector<std::string> texts(const std::string& key);
+  // A material parameter: a number, or an inline table {value, unit, source}.
+  double parameter(const std::string& key);
+  void finish() const;
+
+  [[noreturn]] void fail(const std::string& key, const std::string& reason) const;
+  std::string path(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
+
+ private:
+  const toml::node* node(const std::string& key, bool required);
+  const toml::table* t_;
+  std::string file_, prefix_;
+  std::set<std::string> used_;
+};
+
+}  // namespace drycell

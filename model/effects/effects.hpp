@@ -1,0 +1,26 @@
+#pragma once
+// Factories of the effects, one per file in this folder.
+#include <memory>
+
+#include "../effect.hpp"
+
+namespace drycell::effects {
+std::unique_ptr<Effect> make_continuity();
+std::unique_ptr<Effect> make_equation_of_state();
+std::unique_ptr<Effect> make_pressure_force();
+std::unique_ptr<Effect> make_viscous_force();
+std::unique_ptr<Effect> make_osmotic_mass_transfer();
+std::unique_ptr<Effect> make_moisture_removal();
+std::unique_ptr<Effect> make_wall_stiffness();
+std::unique_ptr<Effect> make_wall_damping();
+std::unique_ptr<Effect> make_wall_bending();
+std::unique_ptr<Effect> make_wall_contraction();
+std::unique_ptr<Effect> make_wall_drying();
+std::unique_ptr<Effect> make_wall_fluid_repulsion();
+std::unique_ptr<Effect> make_wall_fluid_attraction();
+std::unique_ptr<Effect> make_wall_wall_repulsion();
+std::unique_ptr<Effect> make_cell_height();
+std::unique_ptr<Effect> make_smoothing_length();
+std::unique_ptr<Effect> make_pectin();
+std::unique_ptr<Effect> make_cell_cell_repulsion();
+}  // namespace drycell::effects

@@ -1,0 +1,39 @@
+// Tait equation of state with the cell's turgor offset (paper eq. A.13):
+// P = P_T + K [(rho/rho0)^7 - 1].
+#include <cmath>
+
+#include "effects.hpp"
+
+namespace drycell::effects {
+namespace {
+
+class EquationOfState final : public Effect {
+ public:
+  std::string_view name() const override { return "equation_of_state"; }
+  Stage stage() const override { return Stage::Thermo; }
+  void apply(State& s, const Neighbours&, double) override {
+    const double K = s.mat.K, rho0 = s.mat.rho0;
+    for (const Cell& c : s.cells) {
+      for (int i = c.fluid_begin; i < c.fluid_begin + c.fluid_count; ++i) {
+        const double q = s.p.rho[i] / rho0;
+        const double q2 = q * q, q3 = q2 * q;
+        s.p.pressure[i] = c.P_T + K * (q3 * q3 * q - 1.0);
+      }
+    }
+  }
+  // Acoustic CFL: c^2 = dP/drho = 7 K/rho0 (rho/rho0)^6.
+  double dt_limit(const State& s) const override {
+    double qmax = 0, vmax = 0;
+    for (int i = 0; i < s.p.size(); ++i) {
+      if (!s.p.is_fluid(i)) continue;
+      qmax = std::max(qmax, s.p.rho[i] / s.mat.rho0);
+      vmax = std::max(vmax, s.p.v.col(i).norm());
+    }
+    const double c = std::sqrt(7.0 * s.mat.K / s.mat.rho0 * std::pow(qmax, 6));
+    return 0.25 * s.h / (c + vmax);
+  }
+};
+
+}  // namespace
+std::unique_ptr<Effect> make_equation_of_state() { return std::make_unique<EquationOfState>(); }
+}  // namespace drycell::effects

@@ -1,0 +1,41 @@
+// Osmotic mass transfer through the semi-permeable wall (paper eq. A.18):
+// dm_i/dt = -(A_c L_p rho_i / n_f)(P_i + Pi), A_c = side + two faces of the
+// cylindrical cell now. The density follows the mass (third term of A.14).
+#include <cmath>
+
+#include "effects.hpp"
+
+namespace drycell::effects {
+namespace {
+
+double cylinder_surface(const Cell& c) { return c.perimeter * c.Z + 2.0 * c.area; }
+
+class OsmoticMassTransfer final : public Effect {
+ public:
+  std::string_view name() const override { return "osmotic_mass_transfer"; }
+  void apply(State& s, const Neighbours&, double) override {
+    auto& p = s.p;
+    for (const Cell& c : s.cells) {
+      const double k = cylinder_surface(c) * s.mat.L_p / c.fluid_count;
+      for (int i = c.fluid_begin; i < c.fluid_begin + c.fluid_count; ++i) {
+        const double dm = -k * p.rho[i] * (p.pressure[i] + c.Pi);
+        p.dmass[i] += dm;
+        p.drho2d[i] += p.rho2d[i] / p.mass[i] * dm;
+      }
+    }
+  }
+  // The term relaxes pressure at rate A_c L_p (dP/drho rho) / (A Z); explicit
+  // integration of that relaxation needs dt below its inverse.
+  double dt_limit(const State& s) const override {
+    double lim = std::numeric_limits<double>::infinity();
+    for (const Cell& c : s.cells) {
+      const double rate = cylinder_surface(c) * s.mat.L_p * 7.0 * s.mat.K / (c.area * c.Z);
+      lim = std::min(lim, 1.0 / rate);
+    }
+    return lim;
+  }
+};
+
+}  // namespace
+std::unique_ptr<Effect> make_osmotic_mass_transfer() { return std::make_unique<OsmoticMassTransfer>(); }
+}  // namespace drycell::effects

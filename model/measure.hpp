@@ -1,0 +1,61 @@
+#pragma once
+// Measurements of MODEL.md section 9: per-cell shape metrics from the closed
+// wall polygon, cell pressure and fluid mass, kinetic energy and the SPH
+// zeroth-order consistency error.
+#include <vector>
+
+#include "neighbours.hpp"
+#include "state.hpp"
+
+namespace drycell {
+
+struct Shape {
+  double A = 0;       // area (shoelace), m^2
+  double P = 0;       // perimeter, m
+  double D = 0;       // equivalent-circle ("Feret" in the paper) diameter sqrt(4A/pi)
+  double R = 0;       // roundness 4 pi A / P^2
+  double major = 0, minor = 0;  // axes of the equivalent ellipse (second moments)
+  double EL = 0;      // elongation major/minor
+  double C = 0;       // compactness D/major
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+};
+
+Shape polygon_shape(const std::vector<Eigen::Vector2d>& pts);
+std::vector<Eigen::Vector2d> wall_polygon(const State& s, int cell);
+bool point_in_polygon(const Eigen::Vector2d& q, const std::vector<Eigen::Vector2d>& poly);
+double distance_to_polygon(const Eigen::Vector2d& q, const std::vector<Eigen::Vector2d>& poly);
+
+struct Consistency {
+  // e_i = sum_j (m_j / rho*_j) W_ij - 1 over the fluid of the cell, self included;
+  // "interior" keeps particles whose whole support (2h) lies inside the wall.
+  double mean_all = 0, mean_interior = 0, min_all = 0, max_all = 0, min_interior = 0, max_interior = 0;
+  int n_interior = 0;
+};
+
+struct CellMetrics {
+  int cell = 0;
+  Shape shape;
+  double pressure = 0;    // mean fluid pressure (Pa)
+  double fluid_mass = 0;  // kg
+  double Z = 0;           // cell height (m)
+  Consistency consistency;
+};
+
+struct SystemMetrics {
+  std::vector<CellMetrics> cells;
+  double kinetic_energy = 0;  // J
+  double fluid_mass = 0;      // kg, all cells
+  double wall_mass = 0;       // kg, all cells
+  double mean_pressure = 0;   // mean over cells of cell mean pressure
+  double mean_residual = 0;   // mean over cells of |P + Pi| / |Pi|
+  double v_rms = 0;           // rms particle speed (m/s)
+};
+
+Consistency consistency_error(const State& s, const Neighbours& nb, int cell);
+CellMetrics measure_cell(const State& s, const Neighbours& nb, int cell, bool with_consistency);
+SystemMetrics measure(const State& s, const Neighbours& nb, bool with_consistency);
+
+// Refresh the per-cell geometry the effects share (area, perimeter, lambda).
+void update_cell_geometry(State& s);
+
+}  // namespace drycell

@@ -1,0 +1,109 @@
+#include "monitors.hpp"
+
+#include <cmath>
+#include <Eigen/Geometry>
+#include <sstream>
+
+namespace drycell {
+
+bool EquilibriumDetector::sample(double t, const State& s, const SystemMetrics& m, EquilibriumReport& out) {
+  const size_t nc = m.cells.size();
+  if (!have_prev_) {
+    have_prev_ = true;
+    t_prev_ = t;
+    M_prev_ = m.fluid_mass;
+    A_prev_.resize(nc);
+    P_prev_.resize(nc);
+    for (size_t k = 0; k < nc; ++k) A_prev_[k] = m.cells[k].shape.A, P_prev_[k] = m.cells[k].pressure;
+    return false;
+  }
+  if (t - t_prev_ < c_.window * (1 - 1e-9)) return false;
+  EquilibriumReport r;
+  double pres = 0, area = 0;
+  for (size_t k = 0; k < nc; ++k) {
+    const Cell& c = s.cells[k];
+    const double P = m.cells[k].pressure;
+    if (osmosis_)
+      pres = std::max(pres, std::abs(P + c.Pi) / std::abs(c.Pi));
+    else
+      pres = std::max(pres, std::abs(P - P_prev_[k]) / std::max(std::abs(c.P_T), 1.0));
+    area = std::max(area, std::abs(m.cells[k].shape.A - A_prev_[k]) / m.cells[k].shape.A);
+    A_prev_[k] = m.cells[k].shape.A;
+    P_prev_[k] = P;
+  }
+  r.pressure = pres / c_.pressure_tol;
+  r.area = area / c_.area_tol;
+  r.mass = std::abs(m.fluid_mass - M_prev_) / m.fluid_mass / c_.mass_tol;
+  r.speed = m.v_rms / c_.speed_tol;
+  r.distance = std::max({r.pressure, r.area, r.mass, r.speed});
+  M_prev_ = m.fluid_mass;
+  t_prev_ = t;
+  passed_ = (allowed_ && r.distance <= 1.0) ? passed_ + 1 : 0;
+  last_ = out = r;
+  return true;
+}
+
+namespace {
+
+Diagnostic fail(const State& s, const char* check, int cell, int particle, double value, const std::string& msg) {
+  Diagnostic d;
+  d.unstable = true;
+  d.check = check;
+  d.step = s.step;
+  d.time = s.time;
+  d.cell = cell;
+  d.particle = particle;
+  d.value = value;
+  std::ostringstream o;
+  o << check << " at step " << s.step << ", t = " << s.time << " s, cell " << cell << ", particle " << particle
+    << ": " << msg;
+  d.message = o.str();
+  return d;
+}
+
+}  // namespace
+
+Diagnostic check_stability(const State& s, const StabilityLimits& lim) {
+  const auto& p = s.p;
+  for (int i = 0; i < p.size(); ++i) {
+    if (!p.x.col(i).allFinite() || !p.v.col(i).allFinite() || !std::isfinite(p.mass[i]) ||
+        (p.is_fluid(i) && !std::isfinite(p.rho2d[i])))
+      return fail(s, "non_finite", p.cell[i], i, NAN, "position, velocity, mass or density is NaN or Inf");
+  }
+  for (size_t k = 0; k < s.cells.size(); ++k) {
+    const Cell& c = s.cells[k];
+    const double zr = c.Z / s.mat.Z0;
+    if (!(zr >= lim.Z_low && zr <= lim.Z_high))
+      return fail(s, "height_band", static_cast<int>(k), -1, zr, "Z/Z0 = " + std::to_string(zr) + " outside band");
+    for (int i = c.fluid_begin; i < c.fluid_begin + c.fluid_count; ++i) {
+      const double q = p.rho[i] / s.mat.rho0;
+      if (!(q >= lim.rho_low && q <= lim.rho_high))
+        return fail(s, "density_band", static_cast<int>(k), i, q, "rho/rho0 = " + std::to_string(q) + " outside band");
+    }
+  }
+  if (!lim.check_escape) return {};
+  std::vector<std::vector<Eigen::Vector2d>> polys(s.cells.size());
+  std::vector<Eigen::AlignedBox2d> boxes(s.cells.size());
+  for (size_t k = 0; k < s.cells.size(); ++k) {
+    polys[k] = wall_polygon(s, static_cast<int>(k));
+    for (const auto& q : polys[k]) boxes[k].extend(q);
+  }
+  for (size_t k = 0; k < s.cells.size(); ++k) {
+    const Cell& c = s.cells[k];
+    for (int i = c.fluid_begin; i < c.fluid_begin + c.fluid_count; ++i)
+      if (!point_in_polygon(p.x.col(i), polys[k]))
+        return fail(s, "fluid_escaped", static_cast<int>(k), i, 0, "fluid particle outside its cell wall");
+  }
+  for (size_t a = 0; a < s.cells.size(); ++a)
+    for (size_t b = 0; b < s.cells.size(); ++b) {
+      if (a == b || !boxes[a].intersects(boxes[b])) continue;
+      const Cell& ca = s.cells[a];
+      for (int i = ca.wall_begin; i < ca.wall_begin + ca.wall_count; ++i)
+        if (boxes[b].contains(p.x.col(i)) && point_in_polygon(p.x.col(i), polys[b]))
+          return fail(s, "cells_interpenetrate", static_cast<int>(a), i, static_cast<double>(b),
+                      "wall particle inside cell " + std::to_string(b));
+    }
+  return {};
+}
+
+}  // namespace drycell

@@ -1,0 +1,60 @@
+#pragma once
+// Cell-linked-list neighbour search. Builds, per particle, the lists of
+// candidate partners of each interaction family within its cut-off plus a
+// skin, so the lists stay valid for many steps while particles barely move.
+// Cost is linear in the particle count; lists are full (i sees j and j sees i)
+// so every force loop gathers into its own particle: no races, and sums run in
+// the same order whatever the thread count.
+#include <array>
+#include <vector>
+
+#include "state.hpp"
+
+namespace drycell {
+
+enum class Family : int {
+  FluidFluid = 0,   // fluid i -> fluid j of the same cell
+  FluidWall,        // fluid i -> wall k of the same cell
+  WallFluid,        // wall k -> fluid i of the same cell
+  WallWall,         // wall k -> non-bonded wall l of the same cell (ring gap >= 2)
+  CellCell,         // wall k -> wall m of another cell
+  Count
+};
+constexpr int kFamilies = static_cast<int>(Family::Count);
+
+struct NeighbourRequest {
+  std::array<bool, kFamilies> wanted{};
+  std::array<double, kFamilies> cutoff{};  // interaction range (m)
+  void want(Family f, double range);
+};
+
+class Neighbours {
+ public:
+  // Rebuild when a particle moved more than half the skin, or the smoothing
+  // length grew past what the lists cover.
+  void configure(const NeighbourRequest& req, double skin);
+  bool needs_rebuild(const State& s) const;
+  void build(const State& s);
+
+  // Partners of particle i in a family: [begin, end) into index().
+  const int* begin(Family f, int i) const { return &idx_[fi(f)][off_[fi(f)][i]]; }
+  const int* end(Family f, int i) const { return &idx_[fi(f)][off_[fi(f)][i + 1]]; }
+  bool has(Family f) const { return req_.wanted[fi(f)]; }
+  double cutoff(Family f) const { return req_.cutoff[fi(f)]; }
+  long builds() const { return builds_; }
+  long pair_count(Family f) const { return has(f) ? static_cast<long>(idx_[fi(f)].size()) : 0; }
+
+ private:
+  static int fi(Family f) { return static_cast<int>(f); }
+  bool accepts(const State& s, Family f, int i, int j) const;
+  NeighbourRequest req_;
+  double skin_ = 0;
+  double built_h_ = 0;
+  Eigen::Matrix2Xd x_built_;
+  std::array<std::vector<int>, kFamilies> off_, idx_;
+  // Cell-linked list scratch, kept between builds to avoid reallocation.
+  std::vector<int> bin_start_, bin_items_, bin_of_;
+  long builds_ = 0;
+};
+
+}  // namespace drycell

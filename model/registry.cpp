@@ -1,0 +1,67 @@
+#include "registry.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include "effects/effects.hpp"
+
+namespace drycell {
+
+const std::vector<EffectInfo>& effect_registry() {
+  using namespace effects;
+  static const std::vector<EffectInfo> reg = {
+      {"continuity", {}, "SPH continuity for rho* = Z rho (eq. A.15)", make_continuity},
+      {"equation_of_state", {"continuity"}, "Tait EOS with turgor offset (eq. A.13)", make_equation_of_state},
+      {"pressure_force", {"equation_of_state"}, "SPH pressure force (eq. A.10)", make_pressure_force},
+      {"viscous_force", {"continuity"}, "SPH viscous force (eq. A.11)", make_viscous_force},
+      {"osmotic_mass_transfer", {"equation_of_state"}, "mass transfer through the wall (eq. A.18)",
+       make_osmotic_mass_transfer},
+      {"moisture_removal", {"continuity"}, "prescribed-moisture drying: fluid mass follows X/X0",
+       make_moisture_removal},
+      {"wall_stiffness", {}, "neo-Hookean wall elements (eqs. A.2, A.3)", make_wall_stiffness},
+      {"wall_damping", {}, "dashpot between ring neighbours (eq. A.4)", make_wall_damping},
+      {"wall_bending", {}, "bending stiffness at wall joints (eq. A.7)", make_wall_bending},
+      {"wall_contraction", {}, "wall contraction during drying (eq. A.8)", make_wall_contraction},
+      {"wall_drying", {}, "wall mass falls with drying (section 9.1)", make_wall_drying},
+      {"wall_fluid_repulsion", {}, "LJ wall-fluid repulsion (eqs. A.5, A.6)", make_wall_fluid_repulsion},
+      {"wall_fluid_attraction", {}, "LJ wall-fluid attraction (eq. A.20)", make_wall_fluid_attraction},
+      {"wall_wall_repulsion", {}, "LJ repulsion of non-bonded wall particles", make_wall_wall_repulsion},
+      {"cell_height", {}, "cell height from wall incompressibility (eq. A.17)", make_cell_height},
+      {"smoothing_length", {}, "h follows the mean cell diameter (eq. A.12)", make_smoothing_length},
+      {"pectin", {}, "pectin springs between neighbouring cells (eq. A.21)", make_pectin},
+      {"cell_cell_repulsion", {}, "LJ repulsion between walls of different cells (eq. A.22)",
+       make_cell_cell_repulsion},
+  };
+  return reg;
+}
+
+const EffectInfo* find_effect(const std::string& name) {
+  for (const auto& e : effect_registry())
+    if (e.name == name) return &e;
+  return nullptr;
+}
+
+std::string check_effect_list(const std::vector<std::string>& names) {
+  std::set<std::string> seen;
+  for (const auto& n : names) {
+    if (!find_effect(n)) return "unknown effect '" + n + "'";
+    if (!seen.insert(n).second) return "effect '" + n + "' listed twice";
+  }
+  for (const auto& n : names)
+    for (const auto& dep : find_effect(n)->requires_)
+      if (!seen.count(dep)) return "effect '" + n + "' needs '" + dep + "', which is not listed";
+  if (seen.count("osmotic_mass_transfer") && seen.count("moisture_removal"))
+    return "effects 'osmotic_mass_transfer' and 'moisture_removal' are two drying readings; list one";
+  return "";
+}
+
+std::vector<std::unique_ptr<Effect>> make_effects(const std::vector<std::string>& names) {
+  std::vector<std::unique_ptr<Effect>> out;
+  for (const auto& n : names) out.push_back(find_effect(n)->make());
+  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
+    return static_cast<int>(a->stage()) < static_cast<int>(b->stage());
+  });
+  return out;
+}
+
+}  // namespace drycell

@@ -1,0 +1,60 @@
+#include "run_state.hpp"
+
+#include <chrono>
+#include <cmath>
+
+namespace drycell {
+
+StateResult run_state(Simulation& sim, double x_from, double x_to, const DryingControl& dry,
+                      const RunControl& rc, RunObserver* obs) {
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  State& s = sim.state();
+  StateResult res;
+  res.x_nominal = x_to;
+  const double start = s.time;
+  const long step0 = s.step;
+  EquilibriumDetector eq(rc.eq, sim.has("osmotic_mass_transfer"));
+  EquilibriumReport rep;
+  double dt = rc.dt > 0 ? rc.dt : rc.dt_factor * sim.stable_dt();
+  res.dt_min = res.dt_max = dt;
+  for (;;) {
+    const double tin = s.time - start;
+    apply_dryness(s, dry, x_from, x_to, tin);
+    eq.allow(tin >= dry.ramp_time);
+    const long n = s.step - step0;
+    if (n % rc.check_interval == 0) {
+      Diagnostic d = check_stability(s, rc.stab);
+      if (d.unstable) {
+        res.diag = d;
+        res.stop_reason = "unstable";
+        break;
+      }
+      const bool sample_now = rc.sample_interval > 0 && n % rc.sample_interval == 0;
+      SystemMetrics m = measure(s, sim.neighbours(), sample_now);
+      eq.sample(s.time, s, m, rep);
+      if (sample_now && obs) obs->sample(sim, m, eq.last(), dt);
+      if (obs) obs->progress(sim, eq.last().distance);
+      if (eq.reached()) { res.equilibrium = true; res.stop_reason = "equilibrium"; break; }
+      if (n >= rc.max_steps) { res.stop_reason = "max_steps"; break; }
+      if (tin >= rc.max_time) { res.stop_reason = "max_time"; break; }
+      if (rc.dt <= 0) {
+        dt = rc.dt_factor * sim.stable_dt();
+        res.dt_min = std::min(res.dt_min, dt);
+        res.dt_max = std::max(res.dt_max, dt);
+      }
+    }
+    if (rc.snapshot_interval > 0 && n > 0 && n % rc.snapshot_interval == 0 && obs) obs->snapshot(sim);
+    sim.step(dt);
+  }
+  update_cell_geometry(s);
+  res.final = measure(s, sim.neighbours(), true);
+  res.eq = eq.last();
+  res.steps = s.step - step0;
+  res.sim_time = s.time - start;
+  res.dt_limit = sim.stable_dt(&res.dt_limiter);
+  res.wall_time = std::chrono::duration<double>(clock::now() - t0).count();
+  return res;
+}
+
+}  // namespace drycell

@@ -1,0 +1,85 @@
+#include "simulation.hpp"
+
+#include "measure.hpp"
+#include "registry.hpp"
+
+namespace drycell {
+
+Simulation::Simulation(State state, const std::vector<std::string>& effects, double skin_factor)
+    : s_(std::move(state)), effects_(make_effects(effects)), skin_factor_(skin_factor) {
+  update_cell_geometry(s_);
+  refresh_neighbours();
+}
+
+NeighbourRequest Simulation::request() const {
+  NeighbourRequest req;
+  for (const auto& e : effects_) e->request(req, s_);
+  return req;
+}
+
+void Simulation::refresh_neighbours() {
+  nb_.configure(request(), skin_factor_ * s_.c.h0);
+  nb_.build(s_);
+}
+
+const Effect* Simulation::effect(std::string_view name) const {
+  for (const auto& e : effects_)
+    if (e->name() == name) return e.get();
+  return nullptr;
+}
+
+void Simulation::compute_rates(double dt) {
+  auto& p = s_.p;
+  p.f.setZero();
+  p.drho2d.setZero();
+  p.dmass.setZero();
+  update_cell_geometry(s_);
+  bool thermo_done = false;
+  for (const auto& e : effects_) {
+    if (e->stage() != Stage::Geometry && !thermo_done) {
+      // Geometry is settled (h, Z): the 3-D density follows rho = rho*/Z
+      // (eq. A.14 in closed form, decision D3), and lists are checked.
+      for (const Cell& c : s_.cells)
+        for (int i = c.fluid_begin; i < c.fluid_begin + c.fluid_count; ++i) p.rho[i] = p.rho2d[i] / c.Z;
+      if (nb_.needs_rebuild(s_)) nb_.build(s_);
+      thermo_done = true;
+    }
+    e->apply(s_, nb_, dt);
+  }
+  if (!thermo_done) {
+    for (const Cell& c : s_.cells)
+      for (int i = c.fluid_begin; i < c.fluid_begin + c.fluid_count; ++i) p.rho[i] = p.rho2d[i] / c.Z;
+    if (nb_.needs_rebuild(s_)) nb_.build(s_);
+  }
+}
+
+void Simulation::step(double dt) {
+  compute_rates(dt);
+  auto& p = s_.p;
+  const int n = p.size();
+#pragma omp parallel for schedule(static) if (n > 4000)
+  for (int i = 0; i < n; ++i) {
+    p.v.col(i) += dt / p.mass[i] * p.f.col(i);
+    p.x.col(i) += dt * p.v.col(i);
+    if (p.is_fluid(i)) {
+      p.rho2d[i] += dt * p.drho2d[i];
+      p.mass[i] += dt * p.dmass[i];
+    }
+  }
+  s_.time += dt;
+  ++s_.step;
+}
+
+double Simulation::stable_dt(std::string* limiter) const {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& e : effects_) {
+    const double d = e->dt_limit(s_);
+    if (d < best) {
+      best = d;
+      if (limiter) *limiter = std::string(e->name());
+    }
+  }
+  return best;
+}
+
+}  // namespace drycell

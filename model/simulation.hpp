@@ -1,0 +1,44 @@
+#pragma once
+// Composes the listed effects over a state and advances it with leapfrog.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "effect.hpp"
+#include "neighbours.hpp"
+#include "state.hpp"
+
+namespace drycell {
+
+class Simulation {
+ public:
+  // `effects` must have passed check_effect_list().
+  Simulation(State state, const std::vector<std::string>& effects, double skin_factor = 0.3);
+
+  // One leapfrog step (Liu & Liu 2003): rates at x_n with the velocity of the
+  // previous half step; v_{n+1/2} = v_{n-1/2} + dt a_n, rho*, m likewise;
+  // x_{n+1} = x_n + dt v_{n+1/2}.
+  void step(double dt);
+  // Zero the accumulators, refresh geometry and neighbour lists, run every
+  // effect in stage order. Public so tests can probe forces at a state.
+  void compute_rates(double dt);
+
+  State& state() { return s_; }
+  const State& state() const { return s_; }
+  const Neighbours& neighbours() const { return nb_; }
+  void refresh_neighbours();
+  const std::vector<std::unique_ptr<Effect>>& effects() const { return effects_; }
+  const Effect* effect(std::string_view name) const;
+  bool has(std::string_view name) const { return effect(name) != nullptr; }
+  // Smallest time step any listed effect allows now, and which one sets it.
+  double stable_dt(std::string* limiter = nullptr) const;
+
+ private:
+  NeighbourRequest request() const;
+  State s_;
+  std::vector<std::unique_ptr<Effect>> effects_;
+  Neighbours nb_;
+  double skin_factor_;
+};
+
+}  // namespace drycell

@@ -1,0 +1,66 @@
+#pragma once
+// The simulated system: particles, the cells they form, the pectin bonds
+// between cells, and the scalar fields the effects share (h, Z, drying state).
+#include <vector>
+
+#include "material.hpp"
+#include "particles.hpp"
+
+namespace drycell {
+
+// Constants the effects use, after resolution scaling and calibration
+// (docs/model-decisions.md D4, D5). Built once per scene.
+struct Constants {
+  double x0 = 0;        // initial particle spacing (m)
+  double h0 = 0;        // initial smoothing length (m)
+  double r0_wf = 0;     // wall-fluid LJ gap (m)
+  double r0_ww = 0;     // wall-wall LJ gap (m)
+  double r0_cc = 0;     // cell-cell LJ gap (m)
+  double f0_rf = 0, f0_rw = 0, f0_a = 0, f0_rc = 0;  // LJ strengths (N m)
+  double k_wc = 0;      // contraction spring per element (N/m)
+  double gamma = 0;     // wall damping per element (N s/m)
+  double k_b = 0;       // bending stiffness per joint (N m/rad)
+  double k_pectin = 0;  // pectin spring per bond (N/m)
+  double wall_stiffness = 0;  // G Z0 T0 (N)
+};
+
+struct Cell {
+  int slot = 0;            // position in the full honeycomb (row-major)
+  bool on_boundary = false;  // a slot of the tissue outline (or a single cell)
+  int wall_begin = 0, wall_count = 0;
+  int fluid_begin = 0, fluid_count = 0;
+  double Z = 0, Z_prev = 0, dZdt = 0;  // cell height and its rate
+  double P_T = 0;      // turgor offset of the EOS now (Pa)
+  double Pi = 0;       // osmotic potential now (Pa)
+  double x_over_x0 = 1;  // dryness X/X0 the cell is driven to now
+  double dx_dt = 0;      // its rate while a drying ramp runs (1/s)
+  std::vector<double> L0;        // undeformed element lengths; element e = (e, e+1)
+  std::vector<double> L_turgid;  // L'0: element lengths at fresh equilibrium
+  std::vector<double> theta0;    // reference external angle at each wall particle
+  double wall_mass_fresh = 0;    // per wall particle (kg)
+  std::vector<double> fluid_mass_fresh;  // per fluid particle (kg), fresh equilibrium
+  // Geometry refreshed once per step before the effects run.
+  double area = 0, perimeter = 0, lambda_mean = 1;
+  int wall(int e) const { return wall_begin + ((e % wall_count) + wall_count) % wall_count; }
+};
+
+struct PectinBond {
+  int k = 0, m = 0;     // wall particles of two different cells
+  double rest = 0;      // initial gap (m)
+};
+
+struct State {
+  Particles p;
+  std::vector<Cell> cells;
+  std::vector<PectinBond> pectin;
+  Material mat;
+  Constants c;
+  double h = 0;            // smoothing length now (m)
+  double D_setup = 0;      // mean equivalent diameter of the set-up hexagons (m)
+  double time = 0;         // simulated time (s)
+  long step = 0;
+  int n_fluid() const;
+  int n_wall() const;
+};
+
+}  // namespace drycell
