@@ -1,6 +1,7 @@
 // Case and material files (TOML) -> a validated Scene. Every error names the
 // file, the key and the reason; nothing downstream re-checks user input.
 #include <cmath>
+#include <algorithm>
 #include <filesystem>
 
 #include "model/registry.hpp"
@@ -188,6 +189,17 @@ Scene load_scene(const std::string& case_path) {
   if (sc.states.size() > 1) {
     why = check_effect_list(sc.effects_dried);
     require(why.empty(), ef, dried_only.empty() ? "list" : "dried_only", why + " (dried states)");
+  }
+  if (sc.states.size() > 1) {
+    auto listed = [&](const char* n) {
+      return std::find(sc.effects_dried.begin(), sc.effects_dried.end(), n) != sc.effects_dried.end();
+    };
+    if (sc.drying.reading == DryingReading::TurgorControlled)
+      require(listed("osmotic_mass_transfer"), ef, "list",
+              "reading 'turgor_controlled' needs 'osmotic_mass_transfer' in the dried states");
+    else
+      require(listed("moisture_removal") && !listed("osmotic_mass_transfer"), ef, "dried_only",
+              "reading 'prescribed_moisture' needs 'moisture_removal' and no 'osmotic_mass_transfer' in the dried states");
   }
   ef.finish();
   top.finish();

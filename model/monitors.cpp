@@ -15,6 +15,7 @@ bool EquilibriumDetector::sample(double t, const State& s, const SystemMetrics& 
     A_prev_.resize(nc);
     P_prev_.resize(nc);
     for (size_t k = 0; k < nc; ++k) A_prev_[k] = m.cells[k].shape.A, P_prev_[k] = m.cells[k].pressure;
+    x_prev_ = s.p.x;
     return false;
   }
   if (t - t_prev_ < c_.window * (1 - 1e-9)) return false;
@@ -34,7 +35,11 @@ bool EquilibriumDetector::sample(double t, const State& s, const SystemMetrics& 
   r.pressure = pres / c_.pressure_tol;
   r.area = area / c_.area_tol;
   r.mass = std::abs(m.fluid_mass - M_prev_) / m.fluid_mass / c_.mass_tol;
-  r.speed = m.v_rms / c_.speed_tol;
+  // Drift, not instantaneous speed: acoustic and wall vibrations of tiny
+  // amplitude keep v_rms up long after the geometry has settled.
+  const double drift = std::sqrt((s.p.x - x_prev_).colwise().squaredNorm().mean()) / (t - t_prev_);
+  x_prev_ = s.p.x;
+  r.speed = drift / c_.speed_tol;
   r.distance = std::max({r.pressure, r.area, r.mass, r.speed});
   M_prev_ = m.fluid_mass;
   t_prev_ = t;

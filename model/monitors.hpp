@@ -16,7 +16,7 @@ struct EquilibriumCriteria {
   double pressure_tol = 0.01; // max over cells |P + Pi|/|Pi| (osmosis on), else change/P_T
   double mass_tol = 1e-4;     // |dM/M| over one window
   double area_tol = 1e-4;     // max over cells |dA/A| over one window
-  double speed_tol = 2e-3;    // rms particle speed (m/s)
+  double speed_tol = 2e-3;    // rms drift speed: displacement over one window / window (m/s)
 };
 
 struct EquilibriumReport {
@@ -39,6 +39,7 @@ class EquilibriumDetector {
   bool have_prev_ = false, allowed_ = true;
   double t_prev_ = 0, M_prev_ = 0;
   std::vector<double> A_prev_, P_prev_;
+  Eigen::Matrix2Xd x_prev_;
   int passed_ = 0;
   EquilibriumReport last_{1e30, 1e30, 1e30, 1e30, 1e30};
 };

@@ -1,1 +1,26 @@
+# DryCell unit tests: one GoogleTest executable, each TEST registered with ctest.
+include(GoogleTest)
 
+add_executable(drycell_tests
+  test_kernel.cpp
+  test_newton.cpp
+  test_momentum.cpp
+  test_energy.cpp
+  test_metrics.cpp
+  test_eos_osmosis.cpp
+  test_young_laplace.cpp
+  test_threads.cpp
+  test_case_errors.cpp
+  test_composition.cpp
+)
+target_link_libraries(drycell_tests PRIVATE drycell_io GTest::gtest_main)
+target_compile_definitions(drycell_tests PRIVATE
+  DRYCELL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  DRYCELL_BINARY="$<TARGET_FILE:drycell>")
+# The case-error test runs the CLI: build it first.
+add_dependencies(drycell_tests drycell)
+
+gtest_discover_tests(drycell_tests
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  DISCOVERY_TIMEOUT 30
+  PROPERTIES TIMEOUT 120)
