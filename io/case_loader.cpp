@@ -152,6 +152,7 @@ Scene load_scene(const std::string& case_path) {
   sc.run.check_interval = r.integer("check_interval", 100);
   sc.run.sample_interval = r.integer("sample_interval", 1000);
   sc.run.snapshot_interval = r.integer("snapshot_interval", 0, 0);
+  if (r.present("relaxation_time")) sc.relaxation_time = r.positive("relaxation_time");
   Section e = r.sub("equilibrium", false);
   sc.run.eq.window = e.positive("window", sc.run.eq.window);
   sc.run.eq.windows = static_cast<int>(e.integer("windows", sc.run.eq.windows));
@@ -190,6 +191,9 @@ Scene load_scene(const std::string& case_path) {
     why = check_effect_list(sc.effects_dried);
     require(why.empty(), ef, dried_only.empty() ? "list" : "dried_only", why + " (dried states)");
   }
+  for (const auto* list : {&sc.effects_fresh, &sc.effects_dried})
+    if (std::find(list->begin(), list->end(), "relaxation_damping") != list->end())
+      require(sc.relaxation_time > 0, r, "relaxation_time", "missing: effect 'relaxation_damping' needs it");
   if (sc.states.size() > 1) {
     auto listed = [&](const char* n) {
       return std::find(sc.effects_dried.begin(), sc.effects_dried.end(), n) != sc.effects_dried.end();

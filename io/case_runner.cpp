@@ -162,6 +162,7 @@ std::string state_summary(const Scene& sc, const State& s, const StateRecord& re
       .field("area", r.eq.area)
       .field("speed", r.eq.speed)
       .field("max", r.eq.distance)
+      .field("fluid_drift_m_s", r.eq.fluid_drift)
       .end_object();
   j.begin_object("equilibrium_criteria")
       .field("window_s", sc.run.eq.window)
@@ -231,6 +232,7 @@ SceneResult run_scene(const Scene& sc, const RunOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   fs::create_directories(opt.out_dir);
   State s = build_state(sc.material, sc.layout);
+  s.c.relaxation_time = sc.relaxation_time;
   update_cell_geometry(s);
   s.D_setup = 0;
   for (const auto& c : s.cells) s.D_setup += std::sqrt(4.0 * c.area / std::numbers::pi) / s.cells.size();

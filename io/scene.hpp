@@ -22,6 +22,7 @@ struct Scene {
   DryingControl drying;
   bool stop_on_failure = true;
   RunControl run;
+  double relaxation_time = 0;  // [run] relaxation_time, for relaxation_damping
   std::vector<std::string> effects_fresh;  // composed for X/X0 = 1
   std::vector<std::string> effects_dried;  // composed for X/X0 < 1
 };

@@ -1,5 +1,7 @@
 #include "geometry.hpp"
 
+#include "tissue_outline.hpp"
+
 #include <cmath>
 #include <numbers>
 #include <set>
@@ -176,6 +178,7 @@ State build_state(const Material& m, const Layout& lay) {
           }
       }
   }
+  record_tissue_polygons(s, lay, removed);
   s.h = s.c.h0;
   return s;
 }

@@ -141,6 +141,21 @@ SystemMetrics measure(const State& s, const Neighbours& nb, bool with_consistenc
     (s.p.is_fluid(i) ? out.fluid_mass : out.wall_mass) += s.p.mass[i];
   }
   out.v_rms = std::sqrt(v2m / m);
+  auto poly_of = [&](const std::vector<int>& idx) {
+    std::vector<Eigen::Vector2d> pts(idx.size());
+    for (size_t q = 0; q < idx.size(); ++q) pts[q] = s.p.x.col(idx[q]);
+    return polygon_shape(pts);
+  };
+  double pore_area = 0;
+  for (const auto& pore : s.pores) {
+    const Shape sh = poly_of(pore.boundary);
+    out.pores.push_back({pore.slot, sh.A, sh.P});
+    pore_area += sh.A;
+  }
+  if (s.outline.size() >= 3) {
+    out.tissue_area = poly_of(s.outline).A;
+    out.porosity = pore_area / out.tissue_area;
+  }
   for (int k = 0; k < nc; ++k) {
     out.mean_pressure += out.cells[k].pressure / nc;
     const double Pi = s.cells[k].Pi;

@@ -41,8 +41,16 @@ struct CellMetrics {
   Consistency consistency;
 };
 
+struct PoreMetrics {
+  int slot = 0;
+  double A = 0, P = 0;  // area and perimeter of the polygon of its boundary walls
+};
+
 struct SystemMetrics {
   std::vector<CellMetrics> cells;
+  std::vector<PoreMetrics> pores;
+  double tissue_area = 0;  // area inside the tissue outline (0 for a single cell)
+  double porosity = 0;     // sum of pore areas / tissue area
   double kinetic_energy = 0;  // J
   double fluid_mass = 0;      // kg, all cells
   double wall_mass = 0;       // kg, all cells

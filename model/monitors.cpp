@@ -36,8 +36,19 @@ bool EquilibriumDetector::sample(double t, const State& s, const SystemMetrics& 
   r.area = area / c_.area_tol;
   r.mass = std::abs(m.fluid_mass - M_prev_) / m.fluid_mass / c_.mass_tol;
   // Drift, not instantaneous speed: acoustic and wall vibrations of tiny
-  // amplitude keep v_rms up long after the geometry has settled.
-  const double drift = std::sqrt((s.p.x - x_prev_).colwise().squaredNorm().mean()) / (t - t_prev_);
+  // amplitude keep v_rms up long after the geometry has settled. The walls
+  // carry every metric; the fluid is held by the pressure and mass criteria
+  // (a few fluid particle pairs near walls can orbit each other for long
+  // times, docs/model-decisions.md D12), its drift is reported only.
+  double wall2 = 0, fluid2 = 0;
+  int nw = 0, nf = 0;
+  for (int i = 0; i < s.p.size(); ++i) {
+    const double d2 = (s.p.x.col(i) - x_prev_.col(i)).squaredNorm();
+    if (s.p.is_fluid(i)) fluid2 += d2, ++nf; else wall2 += d2, ++nw;
+  }
+  const double dt_w = t - t_prev_;
+  const double drift = std::sqrt(wall2 / std::max(nw, 1)) / dt_w;
+  r.fluid_drift = std::sqrt(fluid2 / std::max(nf, 1)) / dt_w;
   x_prev_ = s.p.x;
   r.speed = drift / c_.speed_tol;
   r.distance = std::max({r.pressure, r.area, r.mass, r.speed});

@@ -16,11 +16,12 @@ struct EquilibriumCriteria {
   double pressure_tol = 0.01; // max over cells |P + Pi|/|Pi| (osmosis on), else change/P_T
   double mass_tol = 1e-4;     // |dM/M| over one window
   double area_tol = 1e-4;     // max over cells |dA/A| over one window
-  double speed_tol = 2e-3;    // rms drift speed: displacement over one window / window (m/s)
+  double speed_tol = 2e-3;    // rms drift speed of the wall particles over one window (m/s)
 };
 
 struct EquilibriumReport {
   double pressure = 0, mass = 0, area = 0, speed = 0;  // each measure / its tolerance
+  double fluid_drift = 0;  // rms fluid drift (m/s), reported, not a criterion
   double distance = 0;  // the largest: <= 1 means this window passes
 };
 

@@ -31,6 +31,8 @@ const std::vector<EffectInfo>& effect_registry() {
       {"pectin", {}, "pectin springs between neighbouring cells (eq. A.21)", make_pectin},
       {"cell_cell_repulsion", {}, "LJ repulsion between walls of different cells (eq. A.22)",
        make_cell_cell_repulsion},
+      {"relaxation_damping", {}, "drag -m v/tau that speeds the approach to rest (not in the paper)",
+       make_relaxation_damping},
   };
   return reg;
 }

@@ -22,6 +22,7 @@ struct Constants {
   double k_b = 0;       // bending stiffness per joint (N m/rad)
   double k_pectin = 0;  // pectin spring per bond (N/m)
   double wall_stiffness = 0;  // G Z0 T0 (N)
+  double relaxation_time = 0; // tau of relaxation_damping (s), from the case file
 };
 
 struct Cell {
@@ -49,10 +50,19 @@ struct PectinBond {
   double rest = 0;      // initial gap (m)
 };
 
+// A pore is a removed cell: its boundary is the run of neighbour-cell wall
+// particles that faced the removed cell at set-up, in counter-clockwise order.
+struct Pore {
+  int slot = 0;
+  std::vector<int> boundary;
+};
+
 struct State {
   Particles p;
   std::vector<Cell> cells;
   std::vector<PectinBond> pectin;
+  std::vector<Pore> pores;
+  std::vector<int> outline;  // outer wall particles of the tissue, counter-clockwise
   Material mat;
   Constants c;
   double h = 0;            // smoothing length now (m)

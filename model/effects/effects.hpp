@@ -23,4 +23,5 @@ std::unique_ptr<Effect> make_cell_height();
 std::unique_ptr<Effect> make_smoothing_length();
 std::unique_ptr<Effect> make_pectin();
 std::unique_ptr<Effect> make_cell_cell_repulsion();
+std::unique_ptr<Effect> make_relaxation_damping();
 }  // namespace drycell::effects

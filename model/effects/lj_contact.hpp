@@ -11,7 +11,37 @@ namespace drycell::effects {
 
 struct LjBand {
   double f0 = 0, r0 = 0, lo = 0, hi = 0;
+  bool taper = false;  // attraction: smooth switch-off to zero force at hi
 };
+
+// Scalar force/r in the band. The attraction is multiplied by
+// S = (1 - u^2)^2, u = (r - lo)/(hi - lo): the force is continuous at both
+// ends of the band (a jump at the cut-off heats particles that cross it).
+inline double band_f_over_r(double r2, const LjBand& b) {
+  double f = lj::f_over_r(r2, b.f0, b.r0);
+  if (b.taper) {
+    const double u = (std::sqrt(r2) - b.lo) / (b.hi - b.lo);
+    const double w = 1.0 - u * u;
+    f *= w * w;
+  }
+  return f;
+}
+
+// Pair energy with -dE/dr = force: E(r) = integral from r to hi of the force
+// magnitude (Gauss-Legendre); E(hi) = 0.
+inline double band_energy(double r, const LjBand& b) {
+  if (!b.taper) return lj::energy(r, b.f0, b.r0) - (b.lo > 0 ? lj::energy(b.hi, b.f0, b.r0) : 0.0);
+  static const double xg[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363};
+  static const double wg[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
+  const double mid = 0.5 * (r + b.hi), half = 0.5 * (b.hi - r);
+  double sum = 0;
+  for (int k = 0; k < 4; ++k)
+    for (double sg : {-1.0, 1.0}) {
+      const double q = mid + sg * half * xg[k];
+      sum += wg[k] * band_f_over_r(q * q, b) * q;
+    }
+  return sum * half;
+}
 
 inline void lj_gather(State& s, const Neighbours& nb, Family fam, const LjBand& band) {
   auto& p = s.p;
@@ -27,7 +57,7 @@ inline void lj_gather(State& s, const Neighbours& nb, Family fam, const LjBand& 
       const Eigen::Vector2d dx = p.x.col(i) - p.x.col(*q);
       const double r2 = dx.squaredNorm();
       if (r2 >= hi2 || r2 < lo2) continue;
-      F += lj::f_over_r(r2, band.f0, band.r0) * dx;
+      F += band_f_over_r(r2, band) * dx;
     }
     p.f.col(i) += F;
   }
@@ -41,7 +71,7 @@ inline double lj_energy(const State& s, const Neighbours& nb, Family fam, const 
       if (fam != Family::FluidWall && *q < i) continue;
       const double r = (s.p.x.col(i) - s.p.x.col(*q)).norm();
       if (r >= band.hi || r < band.lo) continue;
-      E += lj::energy(r, band.f0, band.r0);
+      E += band_energy(r, band);
     }
   return E;
 }

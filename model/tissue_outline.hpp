@@ -1,0 +1,15 @@
+#pragma once
+// Set-up of the tissue-level polygons: each pore's boundary and the tissue
+// outline, as ordered lists of wall particles (recorded once; the polygons
+// then deform with the particles).
+#include <set>
+#include <vector>
+
+#include "geometry.hpp"
+#include "state.hpp"
+
+namespace drycell {
+
+void record_tissue_polygons(State& s, const Layout& lay, const std::set<int>& removed);
+
+}  // namespace drycell
