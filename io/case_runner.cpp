@@ -189,6 +189,7 @@ std::string state_summary(const Scene& sc, const State& s, const StateRecord& re
       .field("mean_pressure_Pa", r.final.mean_pressure)
       .field("pressure_residual", r.final.mean_residual)
       .field("fluid_mass_kg", r.final.fluid_mass)
+      .field("mass_balance_error", r.mass_balance)
       .field("wall_mass_kg", r.final.wall_mass)
       .field("kinetic_energy_J", r.final.kinetic_energy)
       .field("v_rms_m_s", r.final.v_rms)
@@ -200,30 +201,61 @@ std::string state_summary(const Scene& sc, const State& s, const StateRecord& re
       .field("consistency_all_particle_min", cs.all_min)
       .field("consistency_all_particle_max", cs.all_max)
       .end_object();
+  j.begin_object("tissue")
+      .field("tissue_area_m2", r.final.tissue_area)
+      .field("porosity", rec.porosity)
+      .field("porosity_over_porosity0", rec.porosity_norm)
+      .field("tissue_A_over_A0", rec.tissue_area_norm)
+      .field("pore_A_over_A0", rec.pore_area_norm);
+  j.begin_array("pores");
+  for (const auto& p : r.final.pores)
+    j.begin_object().field("slot", p.slot).field("A_m2", p.A).field("P_m", p.P).end_object();
+  j.end_array();
+  j.end_object();
   normalised_json(j, "normalised_all_cells", rec.all);
   normalised_json(j, "normalised_interior_cells", rec.interior);
   j.end_object();
   return j.str();
 }
 
+// Free text in a CSV cell: no commas or line breaks.
+std::string csv_text(std::string t) {
+  for (char& c : t)
+    if (c == ',' || c == '\n') c = ';';
+  return t;
+}
+
 std::string sweep_header() {
   return "x_over_x0_nominal,x_over_x0_measured,A_over_A0,D_over_D0,P_over_P0,R_over_R0,EL_over_EL0,C_over_C0,"
          "interior_A_over_A0,interior_D_over_D0,interior_P_over_P0,interior_R_over_R0,interior_EL_over_EL0,"
-         "interior_C_over_C0,mean_pressure_Pa,pressure_residual,consistency_interior,consistency_all,steps,"
-         "simulated_time_s,wall_time_s,equilibrium,stop_reason\n";
+         "interior_C_over_C0,porosity,porosity_over_porosity0,pore_A_over_A0,tissue_A_over_A0,mass_balance_error,mean_pressure_Pa,pressure_residual,consistency_interior,consistency_all,steps,"
+         "simulated_time_s,wall_time_s,equilibrium,stop_reason,particles,cells,diagnostic\n";
 }
 
-std::string sweep_row(const StateRecord& r) {
+std::string sweep_row(const StateRecord& r, const State& s) {
   std::ostringstream o;
   o << std::setprecision(9);
   const auto cs = summarise_consistency(r.result.final);
   const Normalised &a = r.all, &i = r.interior;
   o << r.result.x_nominal << "," << a.x_measured << "," << a.A << "," << a.D << "," << a.P << "," << a.R << ","
     << a.EL << "," << a.C << "," << i.A << "," << i.D << "," << i.P << "," << i.R << "," << i.EL << "," << i.C
-    << "," << r.result.final.mean_pressure << "," << r.result.final.mean_residual << "," << cs.interior_mean
+    << "," << r.porosity << "," << r.porosity_norm << "," << r.pore_area_norm << "," << r.tissue_area_norm
+    << "," << r.result.mass_balance    << "," << r.result.final.mean_pressure << "," << r.result.final.mean_residual << "," << cs.interior_mean
     << "," << cs.all_mean << "," << r.result.steps << "," << r.result.sim_time << "," << r.result.wall_time << ","
-    << (r.result.equilibrium ? 1 : 0) << "," << r.result.stop_reason << "\n";
+    << (r.result.equilibrium ? 1 : 0) << "," << r.result.stop_reason << "," << s.p.size() << "," << s.cells.size()
+    << "," << csv_text(r.result.diag.message) << "\n";
   return o.str();
+}
+
+// Porosity and pore / tissue areas against the fresh state (NaN for a single cell).
+void tissue_ratios(StateRecord& rec, const SystemMetrics& fresh) {
+  const SystemMetrics& m = rec.result.final;
+  rec.porosity = m.tissue_area > 0 ? m.porosity : NAN;
+  rec.porosity_norm = fresh.porosity > 0 ? m.porosity / fresh.porosity : NAN;
+  rec.tissue_area_norm = fresh.tissue_area > 0 ? m.tissue_area / fresh.tissue_area : NAN;
+  double a = 0;
+  for (size_t k = 0; k < m.pores.size(); ++k) a += m.pores[k].A / fresh.pores[k].A;
+  rec.pore_area_norm = m.pores.empty() ? NAN : a / m.pores.size();
 }
 
 }  // namespace
@@ -259,6 +291,7 @@ SceneResult run_scene(const Scene& sc, const RunOptions& opt) {
     rec.all = normalise(rec.result.final, fresh, s, false);
     rec.interior = normalise(rec.result.final, fresh, s, true);
     rec.mean = mean_shape(rec.result.final);
+    tissue_ratios(rec, fresh);
     rec.folder = (fs::path(opt.out_dir) / state_folder_name(x)).string();
     fs::create_directories(rec.folder);
     const std::string base = rec.folder + "/";
@@ -276,7 +309,7 @@ SceneResult run_scene(const Scene& sc, const RunOptions& opt) {
       atomic_write(base + "final.vtk", snapshot_vtk(s, tag));
     }
     atomic_write(base + "summary.json", state_summary(sc, s, rec, effects, builds));
-    sweep += sweep_row(rec);
+    sweep += sweep_row(rec, s);
     out.all_equilibrium = out.all_equilibrium && rec.result.equilibrium;
     const bool failed = !rec.result.equilibrium;
     out.states.push_back(std::move(rec));

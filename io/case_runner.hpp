@@ -26,6 +26,7 @@ struct StateRecord {
   StateResult result;
   Normalised all, interior;
   MeanShape mean;
+  double porosity = 0, porosity_norm = 0, pore_area_norm = 0, tissue_area_norm = 0;
   std::string folder;
 };
 

@@ -40,11 +40,30 @@ bool EquilibriumDetector::sample(double t, const State& s, const SystemMetrics& 
   // carry every metric; the fluid is held by the pressure and mass criteria
   // (a few fluid particle pairs near walls can orbit each other for long
   // times, docs/model-decisions.md D12), its drift is reported only.
-  double wall2 = 0, fluid2 = 0;
-  int nw = 0, nf = 0;
+  // Rigid motion of the whole system (translation and rotation of the walls
+  // about their centroid) is a neutral mode: a free cell ring keeps turning
+  // for ever without any change of shape. It is taken out first.
+  Eigen::Vector2d c0 = Eigen::Vector2d::Zero(), c1 = Eigen::Vector2d::Zero();
+  int nw = 0;
+  for (int i = 0; i < s.p.size(); ++i)
+    if (!s.p.is_fluid(i)) c0 += x_prev_.col(i), c1 += s.p.x.col(i), ++nw;
+  c0 /= std::max(nw, 1);
+  c1 /= std::max(nw, 1);
+  double sc = 0, ss = 0;
   for (int i = 0; i < s.p.size(); ++i) {
-    const double d2 = (s.p.x.col(i) - x_prev_.col(i)).squaredNorm();
-    if (s.p.is_fluid(i)) fluid2 += d2, ++nf; else wall2 += d2, ++nw;
+    if (s.p.is_fluid(i)) continue;
+    const Eigen::Vector2d a = x_prev_.col(i) - c0, b = s.p.x.col(i) - c1;
+    sc += a.dot(b);
+    ss += a.x() * b.y() - a.y() * b.x();
+  }
+  const double th = std::atan2(ss, sc), ct = std::cos(th), st = std::sin(th);
+  double wall2 = 0, fluid2 = 0;
+  int nf = 0;
+  for (int i = 0; i < s.p.size(); ++i) {
+    const Eigen::Vector2d a = x_prev_.col(i) - c0;
+    const Eigen::Vector2d moved = c1 + Eigen::Vector2d(ct * a.x() - st * a.y(), st * a.x() + ct * a.y());
+    const double d2 = (s.p.x.col(i) - moved).squaredNorm();
+    if (s.p.is_fluid(i)) fluid2 += d2, ++nf; else wall2 += d2;
   }
   const double dt_w = t - t_prev_;
   const double drift = std::sqrt(wall2 / std::max(nw, 1)) / dt_w;

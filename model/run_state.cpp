@@ -15,6 +15,10 @@ StateResult run_state(Simulation& sim, double x_from, double x_to, const DryingC
   const double start = s.time;
   const long step0 = s.step;
   EquilibriumDetector eq(rc.eq, sim.has("osmotic_mass_transfer"));
+  double M_start = 0;
+  for (int i = 0; i < s.p.size(); ++i)
+    if (s.p.is_fluid(i)) M_start += s.p.mass[i];
+  const double moved_start = s.mass_transferred;
   EquilibriumReport rep;
   double dt = rc.dt > 0 ? rc.dt : rc.dt_factor * sim.stable_dt();
   res.dt_min = res.dt_max = dt;
@@ -50,6 +54,7 @@ StateResult run_state(Simulation& sim, double x_from, double x_to, const DryingC
   update_cell_geometry(s);
   res.final = measure(s, sim.neighbours(), true);
   res.eq = eq.last();
+  res.mass_balance = (res.final.fluid_mass - M_start - (s.mass_transferred - moved_start)) / res.final.fluid_mass;
   res.steps = s.step - step0;
   res.sim_time = s.time - start;
   res.dt_limit = sim.stable_dt(&res.dt_limiter);

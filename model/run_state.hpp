@@ -35,6 +35,7 @@ struct StateResult {
   double dt_min = 0, dt_max = 0;
   std::string dt_limiter;   // effect setting the stability limit at the end
   double dt_limit = 0;      // that limit (s)
+  double mass_balance = 0;  // (M_end - M_start - transferred) / M_end: round-off only if no mass is lost
 };
 
 class RunObserver {

@@ -66,6 +66,11 @@ void Simulation::step(double dt) {
       p.mass[i] += dt * p.dmass[i];
     }
   }
+  // Serial sum in index order: the balance is the same whatever the threads.
+  double dm = 0;
+  for (int i = 0; i < n; ++i)
+    if (p.is_fluid(i)) dm += dt * p.dmass[i];
+  s_.mass_transferred += dm;
   s_.time += dt;
   ++s_.step;
 }

@@ -69,6 +69,7 @@ struct State {
   double D_setup = 0;      // mean equivalent diameter of the set-up hexagons (m)
   double time = 0;         // simulated time (s)
   long step = 0;
+  double mass_transferred = 0;  // integral of every fluid dm/dt so far (kg): the mass balance
   int n_fluid() const;
   int n_wall() const;
 };
