@@ -185,11 +185,16 @@ Scene load_scene(const std::string& case_path) {
   sc.effects_fresh.insert(sc.effects_fresh.end(), fresh_only.begin(), fresh_only.end());
   sc.effects_dried = common;
   sc.effects_dried.insert(sc.effects_dried.end(), dried_only.begin(), dried_only.end());
-  std::string why = check_effect_list(sc.effects_fresh);
-  require(why.empty(), ef, fresh_only.empty() ? "list" : "fresh_only", why + " (fresh state)");
+  // Blame the list that holds the offending effect.
+  auto where = [&](const std::string& eff, const std::vector<std::string>& extra, const char* extra_key) {
+    return std::find(extra.begin(), extra.end(), eff) != extra.end() ? std::string(extra_key) : std::string("list");
+  };
+  std::string offender;
+  std::string why = check_effect_list(sc.effects_fresh, &offender);
+  require(why.empty(), ef, where(offender, fresh_only, "fresh_only"), why + " (fresh state)");
   if (sc.states.size() > 1) {
-    why = check_effect_list(sc.effects_dried);
-    require(why.empty(), ef, dried_only.empty() ? "list" : "dried_only", why + " (dried states)");
+    why = check_effect_list(sc.effects_dried, &offender);
+    require(why.empty(), ef, where(offender, dried_only, "dried_only"), why + " (dried states)");
   }
   for (const auto* list : {&sc.effects_fresh, &sc.effects_dried})
     if (std::find(list->begin(), list->end(), "relaxation_damping") != list->end())

@@ -266,8 +266,6 @@ SceneResult run_scene(const Scene& sc, const RunOptions& opt) {
   State s = build_state(sc.material, sc.layout);
   s.c.relaxation_time = sc.relaxation_time;
   update_cell_geometry(s);
-  s.D_setup = 0;
-  for (const auto& c : s.cells) s.D_setup += std::sqrt(4.0 * c.area / std::numbers::pi) / s.cells.size();
 
   SceneResult out;
   SystemMetrics fresh;

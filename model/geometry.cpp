@@ -179,6 +179,17 @@ State build_state(const Material& m, const Layout& lay) {
       }
   }
   record_tissue_polygons(s, lay, removed);
+  // D0 of eq. A.12: the mean equivalent diameter of the set-up hexagons, so
+  // that h = h0 at set-up (decision D17).
+  s.D_setup = 0;
+  for (Cell& c : s.cells) {
+    double A2 = 0;
+    for (int e = 0; e < c.wall_count; ++e) {
+      const auto a = s.p.x.col(c.wall(e)), b = s.p.x.col(c.wall(e + 1));
+      A2 += a.x() * b.y() - b.x() * a.y();
+    }
+    s.D_setup += std::sqrt(2.0 * std::abs(A2) / std::numbers::pi) / static_cast<double>(s.cells.size());
+  }
   s.h = s.c.h0;
   return s;
 }

@@ -43,17 +43,21 @@ const EffectInfo* find_effect(const std::string& name) {
   return nullptr;
 }
 
-std::string check_effect_list(const std::vector<std::string>& names) {
+std::string check_effect_list(const std::vector<std::string>& names, std::string* offender) {
   std::set<std::string> seen;
+  auto bad = [&](const std::string& n, std::string msg) {
+    if (offender) *offender = n;
+    return msg;
+  };
   for (const auto& n : names) {
-    if (!find_effect(n)) return "unknown effect '" + n + "'";
-    if (!seen.insert(n).second) return "effect '" + n + "' listed twice";
+    if (!find_effect(n)) return bad(n, "unknown effect '" + n + "'");
+    if (!seen.insert(n).second) return bad(n, "effect '" + n + "' listed twice");
   }
   for (const auto& n : names)
     for (const auto& dep : find_effect(n)->requires_)
-      if (!seen.count(dep)) return "effect '" + n + "' needs '" + dep + "', which is not listed";
+      if (!seen.count(dep)) return bad(n, "effect '" + n + "' needs '" + dep + "', which is not listed");
   if (seen.count("osmotic_mass_transfer") && seen.count("moisture_removal"))
-    return "effects 'osmotic_mass_transfer' and 'moisture_removal' are two drying readings; list one";
+    return bad("moisture_removal", "effects 'osmotic_mass_transfer' and 'moisture_removal' are two drying readings; list one");
   return "";
 }
 

@@ -21,7 +21,7 @@ const EffectInfo* find_effect(const std::string& name);
 
 // Checks a list of effect names: unknown names, duplicates and missing
 // dependencies give a message naming the effect; empty string when valid.
-std::string check_effect_list(const std::vector<std::string>& names);
+std::string check_effect_list(const std::vector<std::string>& names, std::string* offender = nullptr);
 
 std::vector<std::unique_ptr<Effect>> make_effects(const std::vector<std::string>& names);
 

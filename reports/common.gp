@@ -12,7 +12,10 @@ set termoption noenhanced         # case names contain underscores; labels are p
 set encoding utf8
 
 # PNG terminal (figure scripts: if (!embedded) { eval pngterm; set output ... })
-pngterm = 'set terminal pngcairo size 1600,1000 font "DejaVu Sans,15" linewidth 1.4'
+pngterm = 'set terminal pngcairo size 1600,1000 noenhanced font "DejaVu Sans,15" linewidth 1.4'
+pdfterm = 'set terminal pdfcairo size 13.333in,8.333in noenhanced font "DejaVu Sans,15" linewidth 1.4'
+# pdfcairo draws points about 1.4x larger than pngcairo at these sizes: scale every "ps" by PS.
+PS = embedded ? 0.7 : 1.0
 
 # Filtered CSV streams (see csvsel.awk for the arguments).
 sel(f, w, extra) = sprintf("< awk -f '%s/csvsel.awk' -v where='%s' %s '%s'", rep, w, extra, f)
@@ -35,7 +38,7 @@ vpt(v)  = widx(VARS, v, 1) ? int(word(VPT, widx(VARS, v, 1))) : 1
 # Materials and resolutions (single cells, moisture plot).
 mcol(m) = m eq "apple" ? "#c0392b" : (m eq "grape" ? "#6c3483" : "#7f7f7f")
 RES = "coarse quick paper"
-rdt(r) = widx(RES, r, 1) ? 4 - widx(RES, r, 1) : 4
+rdt(r) = r eq "coarse" ? 2 : 1               # coarse dashed, quick and paper solid (markers differ)
 rpt(r) = widx(RES, r, 1) ? int(word("6 4 8", widx(RES, r, 1))) : 1
 # Literature sources: large open markers, thick outline; digitised curves: dashed lines.
 LPT = "12 4 8 6 14 10"

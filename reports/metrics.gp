@@ -29,8 +29,8 @@ curvs  = have_cv ? lst(cv, mw, 'source,figure', '') : ''
 
 # Style of series token t ("variant:res" or "material:res").
 stitle(t) = scene eq 'tissue' ? sprintf('%s (%s)', part(t,1), part(t,2)) : sprintf('single %s (%s)', part(t,1), part(t,2))
-sstyle(t) = scene eq 'tissue' ? sprintf('lc rgb "%s" pt %d ps 1.6 lw 2.2 dt 1', vcol(part(t,1)), vpt(part(t,1))) \
-                              : sprintf('lc rgb "%s" pt %d ps 1.8 lw 2.2 dt %d', mcol(part(t,1)), rpt(part(t,2)), rdt(part(t,2)))
+sstyle(t) = scene eq 'tissue' ? sprintf('lc rgb "%s" pt %d ps %.2f lw 2.2 dt 1', vcol(part(t,1)), vpt(part(t,1)), 1.6*PS) \
+                              : sprintf('lc rgb "%s" pt %d ps %.2f lw 2.2 dt %d', mcol(part(t,1)), rpt(part(t,2)), 1.8*PS, rdt(part(t,2)))
 swhere(t) = scene eq 'tissue' ? sprintf('scene=tissue;material=%s;variant=%s;resolution=%s', material, part(t,1), part(t,2)) \
                               : sprintf('scene=single_cell;material=%s;resolution=%s', part(t,1), part(t,2))
 sextra = scene eq 'tissue' ? '-v sortby=x_nominal' : '-v dedup=x_nominal -v sortby=x_nominal'
@@ -47,14 +47,14 @@ set key off
 do for [i = 1:6] {
     q = word(Q, i); qq = q.'/'.q.'0'
     c = (i - 1) % 3; r = (i - 1) / 3
-    set lmargin at screen 0.065 + c * 0.325
-    set rmargin at screen 0.065 + c * 0.325 + 0.265
-    set tmargin at screen (r == 0 ? 0.80 : 0.40)
-    set bmargin at screen (r == 0 ? 0.49 : 0.09)
-    set ylabel sprintf('%s  (%s, normalised)', qq, qname(i))
+    set lmargin at screen 0.075 + c * 0.325
+    set rmargin at screen 0.075 + c * 0.325 + 0.25
+    set tmargin at screen (r == 0 ? 0.80 : 0.37)
+    set bmargin at screen (r == 0 ? 0.52 : 0.09)
+    set ylabel sprintf("%s  (%s)", qq, qname(i))
     set xlabel (r == 1 ? 'X/X0  (normalised moisture content; fresh = 1)' : '')
     note = have_lt ? txt(lt, mw.';quantity='.qq, (scene eq 'tissue' ? 'source,x_range,direction' : 'material,source,x_range,direction'), (scene eq 'tissue' ? '%s (%s): %s' : '%s %s (%s): %s')) : ''
-    set title note font ",11" textcolor rgb "#444444"
+    set title note font ",12" textcolor rgb "#444444"
     cmd = 'plot 1 ls 100 notitle'
     do for [t in series] {
         f = sel(sw, swhere(t), sextra)
@@ -72,7 +72,7 @@ do for [i = 1:6] {
             cmd = cmd.sprintf(', "%s" u (column("x_over_x0")):(column("value")) w l lc rgb "%s" lw 2.5 dt 4 notitle', f, ccol(j))
             fb = sel(cv, w.';band~[0-9]', '-v sortby=x_over_x0')
             if (cnt(cv, w.';band~[0-9]', '') > 0) {
-                cmd = cmd.sprintf(', "%s" u (column("x_over_x0")):(column("value")):(column("band")) w yerrorbars lc rgb "%s" pt 1 ps 1 lw 1.5 notitle', fb, ccol(j))
+                cmd = cmd.sprintf(', "%s" u (column("x_over_x0")):(column("value")):(column("band")) w yerrorbars lc rgb "%s" pt 1 ps %.2f lw 1.5 notitle', fb, ccol(j), PS)
             }
         }
     }
@@ -81,7 +81,7 @@ do for [i = 1:6] {
         j = j + 1
         w = sprintf('%s;quantity=%s;source=%s', mw, qq, s)
         if (cnt(lp, w, '') > 0) {
-            cmd = cmd.sprintf(', "%s" u (column("x_over_x0")):(column("value")) w p lc rgb "%s" pt %d ps 3.5 lw 3 notitle', sel(lp, w, ''), lcol(j), lpt(j))
+            cmd = cmd.sprintf(', "%s" u (column("x_over_x0")):(column("value")) w p lc rgb "%s" pt %d ps %.2f lw 3 notitle', sel(lp, w, ''), lcol(j), lpt(j), 3.5*PS)
         }
     }
     eval cmd
@@ -92,7 +92,7 @@ unset title; unset xlabel; unset ylabel; unset border; unset tics; unset grid
 set lmargin at screen 0.02; set rmargin at screen 0.98
 set tmargin at screen 0.935; set bmargin at screen 0.85
 set xrange [0:1]; set yrange [0:1]; set offsets 0, 0, 0, 0
-set key inside center center horizontal maxrows 2 width 1 samplen 3 font ",14"
+set key inside center center horizontal maxrows 3 width 2 samplen 3 reverse Left font ",14"
 cmd = 'plot'
 sep = ' '
 do for [t in series] { cmd = cmd.sep.sprintf('-1 w lp %s t "%s"', sstyle(t), stitle(t)); sep = ', ' }
@@ -100,7 +100,7 @@ if (scene eq 'tissue') { cmd = cmd.sep.'-1 w l lc rgb "#000000" lw 1.3 dt 2 t "d
 j = 0
 do for [cc in curvs] { j = j + 1; cmd = cmd.sep.sprintf('-1 w l lc rgb "%s" lw 2.5 dt 4 t "%s %s (digitised)"', ccol(j), part(cc,1), part(cc,2)); sep = ', ' }
 j = 0
-do for [s in litsrc] { j = j + 1; cmd = cmd.sep.sprintf('-1 w p lc rgb "%s" pt %d ps 3 lw 3 t "%s (experiment)"', lcol(j), lpt(j), s); sep = ', ' }
+do for [s in litsrc] { j = j + 1; cmd = cmd.sep.sprintf('-1 w p lc rgb "%s" pt %d ps %.2f lw 3 t "%s (experiment)"', lcol(j), lpt(j), 3*PS, s); sep = ', ' }
 if (words(series) == 0) { set label 1 'no rows for this figure in sweeps.csv' at screen 0.5, 0.5 center font ",20" }
 if (sep eq ' ') { cmd = 'plot -1 notitle' }
 eval cmd

@@ -20,7 +20,9 @@ target_compile_definitions(drycell_tests PRIVATE
 # The case-error test runs the CLI: build it first.
 add_dependencies(drycell_tests drycell)
 
+# Passive OpenMP waiting: on a machine shared with other runs, spinning
+# threads slow the two-thread test by an order of magnitude.
 gtest_discover_tests(drycell_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   DISCOVERY_TIMEOUT 30
-  PROPERTIES TIMEOUT 120)
+  PROPERTIES TIMEOUT 120 ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")

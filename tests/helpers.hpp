@@ -5,10 +5,12 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "io/scene.hpp"
+#include "model/drying.hpp"
 #include "model/geometry.hpp"
 #include "model/measure.hpp"
 #include "model/simulation.hpp"
@@ -40,6 +42,21 @@ inline State make_state(const Material& m, int per_side, std::vector<int> rows =
   update_cell_geometry(s);
   s.D_setup = 0;
   for (const auto& c : s.cells) s.D_setup += std::sqrt(4.0 * c.area / M_PI) / s.cells.size();
+  return s;
+}
+
+// A number for RecordProperty / messages, in scientific notation.
+inline std::string sci(double v) {
+  std::ostringstream o;
+  o.precision(3);
+  o << std::scientific << v;
+  return o.str();
+}
+
+// The state run_scene starts a scene from (build_state plus its additions).
+inline State state_for_scene(const Scene& sc) {
+  State s = make_state(sc.material, sc.layout.per_side, sc.layout.row_counts);
+  s.c.relaxation_time = sc.relaxation_time;
   return s;
 }
 
@@ -86,6 +103,84 @@ inline double sum_abs_force(const State& s) { return s.p.f.colwise().norm().sum(
 inline void shift_cell(State& s, int cell, const Eigen::Vector2d& d) {
   for (int i = 0; i < s.p.size(); ++i)
     if (s.p.cell[i] == cell) s.p.x.col(i) += d;
+}
+
+// Lay the wall ring of `cell` out as a slot: two straight rows x0 apart along
+// x, `gap` apart in y, closed by one particle at each end. Particles facing
+// across the slot are non-bonded (ring gap >= 2) and closer than r0_ww = x0
+// when gap < x0, which is what wall-wall repulsion acts on. Needs n_w = 36.
+inline void make_slot(State& s, int cell, double gap) {
+  const Cell& c = s.cells[cell];
+  const double x0 = s.c.x0;
+  const int row = (c.wall_count - 2) / 2;  // 17 for n_w = 36
+  const double half = 0.5 * (row - 1) * x0;
+  int at = c.wall_begin;
+  for (int k = 0; k < row; ++k) s.p.x.col(at++) = Eigen::Vector2d(-half + k * x0, -0.5 * gap);
+  s.p.x.col(at++) = Eigen::Vector2d(half + 0.45 * x0, 0.0);
+  for (int k = row - 1; k >= 0; --k) s.p.x.col(at++) = Eigen::Vector2d(-half + k * x0, 0.5 * gap);
+  s.p.x.col(at++) = Eigen::Vector2d(-half - 0.45 * x0, 0.0);
+}
+
+// Smallest and largest distance over the listed pairs of a family (for
+// checking that a test state exercises the band it means to).
+inline std::pair<double, double> pair_range(const State& s, const Neighbours& nb, Family f) {
+  double lo = 1e300, hi = 0;
+  for (int i = 0; i < s.p.size(); ++i)
+    for (const int* q = nb.begin(f, i); q != nb.end(f, i); ++q) {
+      const double r = (s.p.x.col(i) - s.p.x.col(*q)).norm();
+      lo = std::min(lo, r);
+      hi = std::max(hi, r);
+    }
+  return {lo, hi};
+}
+
+// A state on which one effect exerts forces, and the effect list (with the
+// registry's dependencies) that evaluates it alone. Coarse resolution: 6 wall
+// particles a side (x0 = 12.5 um for apple).
+struct Scenario {
+  std::string effect;
+  std::vector<std::string> list;
+  State state;
+};
+
+inline Scenario scenario(const std::string& effect, std::uint64_t seed) {
+  Scenario sc;
+  sc.effect = effect;
+  sc.list = {effect};
+  const bool tissue = effect == "pectin" || effect == "cell_cell_repulsion";
+  State s = tissue ? make_state(apple(), 6, {2, 1}) : make_state(apple(), 6, {1});
+  const double x0 = s.c.x0;
+  if (effect == "pressure_force") sc.list = {"continuity", "equation_of_state", "pressure_force"};
+  if (effect == "viscous_force") sc.list = {"continuity", "viscous_force"};
+  if (effect == "wall_contraction") {
+    record_fresh_reference(s);  // L'0 = set-up lengths
+    for (Cell& c : s.cells) c.x_over_x0 = 0.6;
+  }
+  if (effect == "wall_wall_repulsion") {
+    make_slot(s, 0, 0.8 * x0);
+    perturb(s, seed, 0.05 * x0, 0.01);
+  } else if (effect == "cell_cell_repulsion") {
+    // Cell 2 (upper row) pushed down: its walls come 0.3 Tp closer to cells 0
+    // and 1 along the shared-edge normals (sin 60 * 0.35 Tp).
+    shift_cell(s, 2, Eigen::Vector2d(0.0, -0.35 * s.mat.Tp));
+    perturb(s, seed, 0.05 * x0, 0.01);
+  } else if (effect == "wall_fluid_repulsion" || effect == "wall_fluid_attraction") {
+    // The set-up keeps the fluid a full x0 = r0_wf from the wall lines, at the
+    // edge of the repulsion band: draw the wall 0.3 x0 in towards the centre
+    // so many wall-fluid pairs sit inside it (and others in the attraction band).
+    for (Cell& c : s.cells) {
+      const Eigen::Vector2d ctr = s.p.x.middleCols(c.wall_begin, c.wall_count).rowwise().mean();
+      const double apothem = 0.25 * std::sqrt(3.0) * s.mat.D0;
+      const double k = 1.0 - 0.3 * x0 / apothem;
+      for (int e = 0; e < c.wall_count; ++e) s.p.x.col(c.wall(e)) = ctr + k * (s.p.x.col(c.wall(e)) - ctr);
+    }
+    perturb(s, seed, 0.1 * x0, 0.01);
+  } else {
+    perturb(s, seed, 0.15 * x0, 0.01);
+  }
+  if (effect == "pressure_force" || effect == "viscous_force") perturb_density(s, seed + 1, 0.01);
+  sc.state = std::move(s);
+  return sc;
 }
 
 }  // namespace drycell::test

@@ -1,0 +1,24 @@
+#pragma once
+// Writes what the gnuplot report reads (reports/out/<profile>/data/*.csv) and
+// the text verdict (summary.md), then calls reports/make_report.sh.
+#include <string>
+#include <vector>
+
+#include "checks.hpp"
+#include "results.hpp"
+
+namespace drycell::validation {
+
+struct ReportOptions {
+  std::string root;     // repository root
+  std::string out_dir;  // reports/out/<profile>
+  std::string profile, description;
+  double wall_time = 0;
+};
+
+void write_report_data(const std::vector<CaseRun>& runs, const std::vector<CheckResult>& checks,
+                       const ReportOptions& opt);
+// Returns gnuplot's exit status (0 when the figures were made).
+int make_figures(const ReportOptions& opt);
+
+}  // namespace drycell::validation

@@ -1,0 +1,85 @@
+#include "results.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iomanip>
+#include "fccp.hpp"
+#include <sstream>
+#include <stdexcept>
+
+namespace drycell::validation {
+
+std::string state_dir_name(double x) {
+  std::ostringstream o;
+  o << "state_" << std::fixed << std::setprecision(2) << x;
+  return o.str();
+}
+
+double CaseRun::wall_time() const {
+  double t = 0;
+  for (const auto& s : states) t += s.wall_time;
+  return t;
+}
+
+long CaseRun::steps() const {
+  long n = 0;
+  for (const auto& s : states) n += s.steps;
+  return n;
+}
+
+const StateRow* CaseRun::at(double x) const {
+  for (const auto& s : states)
+    if (std::abs(s.x_nominal - x) < 1e-9) return &s;
+  return nullptr;
+}
+
+namespace {
+
+double num(const std::string& s) { return s.empty() ? NAN : std::strtod(s.c_str(), nullptr); }
+
+void read_cells(const std::string& path, StateRow& row) {
+  if (!std::filesystem::exists(path)) return;  // unstable states write no cells.csv
+  io::CSVReader<1, io::trim_chars<' '>, io::no_quote_escape<','>> in(path);
+  in.read_header(io::ignore_extra_column, "consistency_interior_mean");
+  std::string c;
+  while (in.read_row(c)) row.cell_consistency.push_back(num(c));
+}
+
+}  // namespace
+
+void read_results(CaseRun& run) {
+  const std::string path = run.folder + "/sweep.csv";
+  if (!std::filesystem::exists(path)) throw std::runtime_error(path + ": missing (the run did not finish)");
+  io::CSVReader<31, io::trim_chars<' '>, io::no_quote_escape<','>> in(path);
+  in.read_header(io::ignore_no_column, "x_over_x0_nominal", "x_over_x0_measured", "A_over_A0", "D_over_D0",
+                 "P_over_P0", "R_over_R0", "EL_over_EL0", "C_over_C0", "interior_A_over_A0", "interior_D_over_D0",
+                 "interior_P_over_P0", "interior_R_over_R0", "interior_EL_over_EL0", "interior_C_over_C0", "porosity",
+                 "porosity_over_porosity0", "pore_A_over_A0", "tissue_A_over_A0", "mass_balance_error",
+                 "mean_pressure_Pa", "pressure_residual", "consistency_interior", "consistency_all", "steps",
+                 "simulated_time_s", "wall_time_s", "equilibrium", "stop_reason", "particles", "cells", "diagnostic");
+  std::string f[31];
+  run.states.clear();
+  while (in.read_row(f[0], f[1], f[2], f[3], f[4], f[5], f[6], f[7], f[8], f[9], f[10], f[11], f[12], f[13], f[14],
+                     f[15], f[16], f[17], f[18], f[19], f[20], f[21], f[22], f[23], f[24], f[25], f[26], f[27], f[28],
+                     f[29], f[30])) {
+    StateRow r;
+    r.x_nominal = num(f[0]);
+    r.x_measured = num(f[1]);
+    r.A = num(f[2]), r.D = num(f[3]), r.P = num(f[4]), r.R = num(f[5]), r.EL = num(f[6]), r.C = num(f[7]);
+    r.iA = num(f[8]), r.iD = num(f[9]), r.iP = num(f[10]), r.iR = num(f[11]), r.iEL = num(f[12]), r.iC = num(f[13]);
+    r.porosity = num(f[14]), r.porosity_norm = num(f[15]), r.pore_A_norm = num(f[16]), r.tissue_A_norm = num(f[17]);
+    r.mass_balance = num(f[18]), r.pressure = num(f[19]), r.residual = num(f[20]);
+    r.consistency = num(f[21]), r.consistency_all = num(f[22]);
+    r.steps = std::atol(f[23].c_str());
+    r.sim_time = num(f[24]), r.wall_time = num(f[25]);
+    r.equilibrium = f[26] == "1";
+    r.stop_reason = f[27];
+    r.particles = std::atol(f[28].c_str()), r.cells = std::atol(f[29].c_str());
+    r.diagnostic = f[30];
+    read_cells(run.folder + "/" + state_dir_name(r.x_nominal) + "/cells.csv", r);
+    run.states.push_back(std::move(r));
+  }
+}
+
+}  // namespace drycell::validation

@@ -1,0 +1,41 @@
+#pragma once
+// What the validation reads back from run folders (it never re-simulates to
+// judge): each case's sweep table and per-cell consistency.
+#include <string>
+#include <vector>
+
+namespace drycell::validation {
+
+struct StateRow {
+  double x_nominal = 0, x_measured = 0;
+  double A = 0, D = 0, P = 0, R = 0, EL = 0, C = 0;        // all cells
+  double iA = 0, iD = 0, iP = 0, iR = 0, iEL = 0, iC = 0;  // interior cells
+  double porosity = 0, porosity_norm = 0, pore_A_norm = 0, tissue_A_norm = 0;
+  double mass_balance = 0, pressure = 0, residual = 0, consistency = 0, consistency_all = 0;
+  long steps = 0;
+  double sim_time = 0, wall_time = 0;
+  bool equilibrium = false;
+  std::string stop_reason, diagnostic;
+  long particles = 0, cells = 0;
+  std::vector<double> cell_consistency;  // per cell: interior mean (NaN if no interior particle)
+};
+
+struct CaseRun {
+  std::string name, case_file, folder;
+  std::string material, scene, variant, resolution;
+  int expected_states = 0;
+  bool reused = false;
+  int exit_code = 0;
+  std::vector<StateRow> states;
+  double wall_time() const;
+  long steps() const;
+  const StateRow* at(double x) const;  // the row of nominal state x, if it ran
+  const StateRow* last() const { return states.empty() ? nullptr : &states.back(); }
+};
+
+// Reads OUT/sweep.csv and each state's cells.csv. Throws std::runtime_error
+// naming the file when something is missing or malformed.
+void read_results(CaseRun& run);
+std::string state_dir_name(double x);
+
+}  // namespace drycell::validation

@@ -1,0 +1,97 @@
+#include "runner.hpp"
+
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <sys/wait.h>
+#include <thread>
+
+#include "io/scene.hpp"
+
+namespace drycell::validation {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot read");
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// FNV-1a, 64 bit: a content fingerprint, not a security hash.
+void fnv(unsigned long long& h, const std::string& s) {
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ULL;
+}
+
+std::string quote(const std::string& s) { return "'" + s + "'"; }
+
+}  // namespace
+
+std::string input_key(const std::string& case_file, const std::string& material_file, const std::string& program) {
+  unsigned long long h = 1469598103934665603ULL;
+  fnv(h, slurp(case_file));
+  fnv(h, slurp(material_file));
+  fnv(h, slurp(program));
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%016llx", h);
+  return buf;
+}
+
+void run_cases(std::vector<CaseRun>& runs, const RunnerOptions& opt) {
+  std::vector<size_t> todo;
+  for (size_t k = 0; k < runs.size(); ++k) {
+    CaseRun& r = runs[k];
+    const Scene sc = load_scene(opt.root + "/" + r.case_file);  // bad input stops here, with its message
+    r.name = sc.name;
+    r.material = sc.material.name;
+    r.scene = sc.scene_kind;
+    r.expected_states = static_cast<int>(sc.states.size());
+    // Names follow <material>_<variant>_<resolution>.
+    const auto a = sc.name.find('_'), b = sc.name.rfind('_');
+    r.variant = a != b ? sc.name.substr(a + 1, b - a - 1) : sc.name;
+    r.resolution = sc.name.substr(b + 1);
+    r.folder = opt.runs_dir + "/" + sc.name;
+    const std::string key = input_key(opt.root + "/" + r.case_file, sc.material_file, opt.drycell);
+    const std::string key_file = r.folder + "/input.key";
+    r.reused = fs::exists(key_file) && fs::exists(r.folder + "/sweep.csv") && slurp(key_file) == key;
+    if (!r.reused) todo.push_back(k);
+  }
+  std::atomic<size_t> next{0};
+  std::mutex io;
+  auto worker = [&]() {
+    for (size_t q; (q = next++) < todo.size();) {
+      CaseRun& r = runs[todo[q]];
+      fs::remove_all(r.folder);
+      fs::create_directories(r.folder);
+      const std::string cmd = quote(opt.drycell) + " run " + quote(opt.root + "/" + r.case_file) + " --out " +
+                              quote(r.folder) + " --threads 1 --quiet > " + quote(r.folder + "/log.txt") + " 2>&1";
+      const int st = std::system(cmd.c_str());
+      r.exit_code = WIFEXITED(st) ? WEXITSTATUS(st) : 128;
+      if (r.exit_code == 0 || r.exit_code == 1) {
+        // 1: a state did not reach equilibrium; the checks judge it. The key is
+        // written last, so an interrupted run is never reused.
+        const std::string key = input_key(opt.root + "/" + r.case_file, load_scene(opt.root + "/" + r.case_file).material_file, opt.drycell);
+        std::ofstream(r.folder + "/input.key") << key;
+      }
+      std::lock_guard<std::mutex> lock(io);
+      std::fprintf(stderr, "validate: %-28s exit %d\n", r.name.c_str(), r.exit_code);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < std::max(1, opt.jobs); ++t) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  for (auto& r : runs) {
+    if (r.exit_code >= 2)
+      throw std::runtime_error("case " + r.case_file + " failed to run (exit " + std::to_string(r.exit_code) + "), see " +
+                               r.folder + "/log.txt");
+    read_results(r);
+  }
+}
+
+}  // namespace drycell::validation

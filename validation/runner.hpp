@@ -1,0 +1,24 @@
+#pragma once
+// Runs the cases of a profile through the `drycell` program, in parallel,
+// reusing a case's results when neither its case file, its material file nor
+// the program has changed since they were made.
+#include <string>
+#include <vector>
+
+#include "results.hpp"
+
+namespace drycell::validation {
+
+struct RunnerOptions {
+  std::string drycell;   // path of the drycell program
+  std::string root;      // repository root (case paths are relative to it)
+  std::string runs_dir;  // where run folders go
+  int jobs = 1;          // cases at once
+};
+
+// Fills runs (name, folder, flags) and runs what is out of date.
+void run_cases(std::vector<CaseRun>& runs, const RunnerOptions& opt);
+// Content hash of the inputs and the program that a run folder depends on.
+std::string input_key(const std::string& case_file, const std::string& material_file, const std::string& program);
+
+}  // namespace drycell::validation
