@@ -8,6 +8,7 @@ load rep.'/common.gp'
 if (!embedded) { eval pngterm; set output outdir.'/fig_accuracy_cost.png' }
 ac = datadir.'/accuracy_cost.csv'
 pos(v) = v > 0 ? v : NaN
+set style line 101 lc rgb "#444444"
 PAL = "#d62728 #1f77b4 #2ca02c #ff7f0e #9467bd #8c564b"
 cases = lst(ac, '', 'case', '')
 set multiplot title "Accuracy against cost (filled and joined: Pareto front; open: dominated)" font ",19"
@@ -15,7 +16,7 @@ set logscale xy
 set xlabel 'wall time per case (s)'
 set grid xtics ytics mxtics mytics lc rgb "#e5e5e5"
 set key top right font ",13" opaque box lc rgb "#cccccc"
-set offsets graph 0.05, graph 0.15, graph 0.05, graph 0.05
+set offsets graph 0.03, graph 0.3, 0, 0
 do for [p = 1:2] {
     e = p == 1 ? 'error_A' : 'error_P'
     set lmargin at screen (p == 1 ? 0.08 : 0.57)
@@ -26,13 +27,13 @@ do for [p = 1:2] {
     cmd = 'plot'; sep = ' '; j = 0
     do for [c in cases] {
         j = j + 1; lc = word(PAL, (j - 1) % 6 + 1)
-        cmd = cmd.sep.sprintf('"%s" u (column("wall_time_s")):(pos(abs(column("%s")))) w lp pt 7 ps %.2f lw 2.5 lc rgb "%s" t "%s Pareto"', sel(ac, 'pareto=1;case='.c, '-v sortby=wall_time_s'), e, 2*PS, lc, c)
+        cmd = cmd.sep.sprintf('"%s" using (column("wall_time_s")):(pos(abs(column("%s")))) with linespoints pt 7 ps %.2f lw 2.5 lc rgb "%s" title "%s Pareto"', sel(ac, 'pareto=1;case='.c, '-v sortby=wall_time_s'), e, 2*PS, lc, c)
         sep = ', '
         if (cnt(ac, 'pareto!=1;case='.c, '') > 0) {
-            cmd = cmd.sep.sprintf('"%s" u (column("wall_time_s")):(pos(abs(column("%s")))) w p pt 6 ps %.2f lw 2 lc rgb "%s" t "%s dominated"', sel(ac, 'pareto!=1;case='.c, ''), e, 1.8*PS, lc, c)
+            cmd = cmd.sep.sprintf('"%s" using (column("wall_time_s")):(pos(abs(column("%s")))) with points pt 6 ps %.2f lw 2 lc rgb "%s" title "%s dominated"', sel(ac, 'pareto!=1;case='.c, ''), e, 1.8*PS, lc, c)
         }
     }
-    cmd = cmd.sep.sprintf('"%s" u (column("wall_time_s")):(pos(abs(column("%s")))):(sprintf("%%s dt=%%s K=%%s", strcol("resolution"), strcol("dt_s"), strcol("K_Pa"))) w labels offset char 0.8, char 0.7 left font ",10" tc rgb "#444444" notitle', sel(ac, '', ''), e)
+    cmd = cmd.sep.sprintf('"%s" using (column("wall_time_s")):(pos(abs(column("%s")))):(sprintf("%%s dt=%%s K=%%s", strcol("resolution"), strcol("dt_s"), strcol("K_Pa"))) notitle with labels offset char 0.8, char 0.7 left font ",10" tc ls 101', sel(ac, '', ''), e)
     eval cmd
 }
 unset multiplot

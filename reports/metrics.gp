@@ -47,60 +47,65 @@ set key off
 do for [i = 1:6] {
     q = word(Q, i); qq = q.'/'.q.'0'
     c = (i - 1) % 3; r = (i - 1) / 3
-    set lmargin at screen 0.075 + c * 0.325
-    set rmargin at screen 0.075 + c * 0.325 + 0.25
-    set tmargin at screen (r == 0 ? 0.80 : 0.37)
-    set bmargin at screen (r == 0 ? 0.52 : 0.09)
-    set ylabel sprintf("%s  (%s)", qq, qname(i))
+    L = 0.075 + c * 0.325; T = r == 0 ? 0.785 : 0.365; B = r == 0 ? 0.515 : 0.09
+    set lmargin at screen L; set rmargin at screen L + 0.25
+    set tmargin at screen T; set bmargin at screen B
+    # y label as a fixed label: gnuplot misplaces ylabel with screen margins in multiplot
+    set label 3 sprintf("%s  (%s)", qq, qname(i)) at screen L - 0.06, (T + B) / 2 center rotate by 90
     set xlabel (r == 1 ? 'X/X0  (normalised moisture content; fresh = 1)' : '')
     note = have_lt ? txt(lt, mw.';quantity='.qq, (scene eq 'tissue' ? 'source,x_range,direction' : 'material,source,x_range,direction'), (scene eq 'tissue' ? '%s (%s): %s' : '%s %s (%s): %s')) : ''
     set title note font ",12" textcolor rgb "#444444"
     cmd = 'plot 1 ls 100 notitle'
     do for [t in series] {
         f = sel(sw, swhere(t), sextra)
-        cmd = cmd.sprintf(', "%s" u (column("x_nominal")):(column("%s")) w lp %s notitle', f, q, sstyle(t))
+        cmd = cmd.sprintf(', "%s" using (column("x_nominal")):(column("%s")) with linespoints %s notitle', f, q, sstyle(t))
+        # states that did not reach equilibrium: a black cross over the point
+        cmd = cmd.sprintf(', "%s" using (column("x_nominal")):(column("equilibrium") == 0 ? column("%s") : NaN) with points pt 2 ps %.2f lw 2 lc rgb "#000000" notitle', f, q, 2.6*PS)
         if (scene eq 'tissue') {
-            cmd = cmd.sprintf(', "%s" u (column("x_nominal")):(column("i%s")) w l lc rgb "%s" lw 1.3 dt 2 notitle', f, q, vcol(part(t,1)))
+            cmd = cmd.sprintf(', "%s" using (column("x_nominal")):(column("i%s")) with lines lc rgb "%s" lw 1.3 dt 2 notitle', f, q, vcol(part(t,1)))
         }
     }
     j = 0
     do for [cc in curvs] {
         j = j + 1
-        w = sprintf('%s;quantity=%s;source=%s;figure=%s', mw, qq, part(cc,1), part(cc,2))
-        if (cnt(cv, w, '') > 0) {
-            f = sel(cv, w, '-v sortby=x_over_x0')
-            cmd = cmd.sprintf(', "%s" u (column("x_over_x0")):(column("value")) w l lc rgb "%s" lw 2.5 dt 4 notitle', f, ccol(j))
-            fb = sel(cv, w.';band~[0-9]', '-v sortby=x_over_x0')
-            if (cnt(cv, w.';band~[0-9]', '') > 0) {
-                cmd = cmd.sprintf(', "%s" u (column("x_over_x0")):(column("value")):(column("band")) w yerrorbars lc rgb "%s" pt 1 ps %.2f lw 1.5 notitle', fb, ccol(j), PS)
+        wh = sprintf('%s;quantity=%s;source=%s;figure=%s', mw, qq, part(cc,1), part(cc,2))
+        if (cnt(cv, wh, '') > 0) {
+            f = sel(cv, wh, '-v sortby=x_over_x0')
+            cmd = cmd.sprintf(', "%s" using (column("x_over_x0")):(column("value")) with lines lc rgb "%s" lw 2.5 dt 4 notitle', f, ccol(j))
+            fb = sel(cv, wh.';band~[0-9]', '-v sortby=x_over_x0')
+            if (cnt(cv, wh.';band~[0-9]', '') > 0) {
+                cmd = cmd.sprintf(', "%s" using (column("x_over_x0")):(column("value")):(column("band")) with yerrorbars lc rgb "%s" pt 1 ps %.2f lw 1.5 notitle', fb, ccol(j), PS)
             }
         }
     }
     j = 0
     do for [s in litsrc] {
         j = j + 1
-        w = sprintf('%s;quantity=%s;source=%s', mw, qq, s)
-        if (cnt(lp, w, '') > 0) {
-            cmd = cmd.sprintf(', "%s" u (column("x_over_x0")):(column("value")) w p lc rgb "%s" pt %d ps %.2f lw 3 notitle', sel(lp, w, ''), lcol(j), lpt(j), 3.5*PS)
+        wh = sprintf('%s;quantity=%s;source=%s', mw, qq, s)
+        if (cnt(lp, wh, '') > 0) {
+            cmd = cmd.sprintf(', "%s" using (column("x_over_x0")):(column("value")) with points lc rgb "%s" pt %d ps %.2f lw 3 notitle', sel(lp, wh, ''), lcol(j), lpt(j), 3.5*PS)
         }
     }
     eval cmd
 }
 
 # Shared legend strip under the figure title.
-unset title; unset xlabel; unset ylabel; unset border; unset tics; unset grid
+unset title; unset xlabel; unset label 3; unset border; unset tics; unset grid
 set lmargin at screen 0.02; set rmargin at screen 0.98
-set tmargin at screen 0.935; set bmargin at screen 0.85
+set tmargin at screen 0.945; set bmargin at screen 0.845
 set xrange [0:1]; set yrange [0:1]; set offsets 0, 0, 0, 0
-set key inside center center horizontal maxrows 3 width 2 samplen 3 reverse Left font ",14"
+set key inside center center horizontal width 0 samplen 3 reverse Left font ",13"
 cmd = 'plot'
 sep = ' '
-do for [t in series] { cmd = cmd.sep.sprintf('-1 w lp %s t "%s"', sstyle(t), stitle(t)); sep = ', ' }
-if (scene eq 'tissue') { cmd = cmd.sep.'-1 w l lc rgb "#000000" lw 1.3 dt 2 t "dashed: interior cells only"'; sep = ', ' }
+do for [t in series] { cmd = cmd.sep.sprintf('-1 with linespoints %s title "%s"', sstyle(t), stitle(t)); sep = ', ' }
+if (scene eq 'tissue') { cmd = cmd.sep.'-1 with lines lc rgb "#000000" lw 1.3 dt 2 title "dashed: interior cells only"'; sep = ', ' }
+if (cnt(sw, (scene eq 'tissue' ? 'scene=tissue;' : 'scene=single_cell;').mw.';equilibrium=0', (scene eq 'tissue' ? '-v best=1' : '')) > 0) {
+    cmd = cmd.sep.sprintf('-1 with points pt 2 ps %.2f lw 2 lc rgb "#000000" title "state not at equilibrium"', 2.2*PS); sep = ', '
+}
 j = 0
-do for [cc in curvs] { j = j + 1; cmd = cmd.sep.sprintf('-1 w l lc rgb "%s" lw 2.5 dt 4 t "%s %s (digitised)"', ccol(j), part(cc,1), part(cc,2)); sep = ', ' }
+do for [cc in curvs] { j = j + 1; cmd = cmd.sep.sprintf('-1 with lines lc rgb "%s" lw 2.5 dt 4 title "%s %s (digitised)"', ccol(j), part(cc,1), part(cc,2)); sep = ', ' }
 j = 0
-do for [s in litsrc] { j = j + 1; cmd = cmd.sep.sprintf('-1 w p lc rgb "%s" pt %d ps %.2f lw 3 t "%s (experiment)"', lcol(j), lpt(j), 3*PS, s); sep = ', ' }
+do for [s in litsrc] { j = j + 1; cmd = cmd.sep.sprintf('-1 with points lc rgb "%s" pt %d ps %.2f lw 3 title "%s (experiment)"', lcol(j), lpt(j), 3*PS, s); sep = ', ' }
 if (words(series) == 0) { set label 1 'no rows for this figure in sweeps.csv' at screen 0.5, 0.5 center font ",20" }
 if (sep eq ' ') { cmd = 'plot -1 notitle' }
 eval cmd

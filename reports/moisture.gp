@@ -21,11 +21,11 @@ do for [p = 1:2] {
     set key at screen (p == 1 ? 0.33 : 0.825), 0.88 left top vertical Left reverse font ",11" spacing 0.95 samplen 2
     set tmargin at screen 0.88; set bmargin at screen 0.10
     set title (p == 1 ? 'single cells' : 'tissues') font ",16"
-    cmd = 'plot x w l lc rgb "#999999" dt 2 lw 1.5 t "y = x"'
+    cmd = 'plot x with lines lc rgb "#999999" dt 2 lw 1.5 title "y = x"'
     j = 0
     do for [c in cases] {
         j = j + 1
-        cmd = cmd.sprintf(', "%s" u (column("x_nominal")):(column("x_measured")) w lp lc rgb "%s" pt %d ps %.2f lw 1.8 t "%s"', \
+        cmd = cmd.sprintf(', "%s" using (column("x_nominal")):(column("x_measured")) with linespoints lc rgb "%s" pt %d ps %.2f lw 1.8 title "%s"', \
               sel(sw, 'case='.c, '-v sortby=x_nominal'), word(PAL, (j - 1) % 10 + 1), int(word(PTS, ((j - 1) / 10) % 10 + 1)), 1.3*PS, c)
     }
     if (j == 0) { set label 1 'no '.sc.' cases' at graph 0.5, 0.5 center } else { unset label 1 }

@@ -31,7 +31,7 @@ do for [p = 1:4] {
     cmd = 'plot 1 ls 100 notitle'
     do for [t in series] {
         f = sel(sw, sprintf('scene=tissue;material=%s;variant=%s;resolution=%s', m, part(t,1), part(t,2)), '-v need='.col.' -v sortby=x_nominal')
-        cmd = cmd.sprintf(', "%s" u (column("x_nominal")):(column("%s")) w lp lc rgb "%s" pt %d ps %.2f lw 2.2 t "%s (%s)"', \
+        cmd = cmd.sprintf(', "%s" using (column("x_nominal")):(column("%s")) with linespoints lc rgb "%s" pt %d ps %.2f lw 2.2 title "%s (%s)"', \
               f, col, vcol(part(t,1)), vpt(part(t,1)), 1.6*PS, part(t,1), part(t,2))
     }
     if (words(series) == 0) { set label 1 'no porous '.m.' tissue rows' at graph 0.5, 0.5 center font ",16" } else { unset label 1 }

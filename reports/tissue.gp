@@ -18,6 +18,6 @@ set key outside top center horizontal font ",13"
 set grid lc rgb "#eeeeee"
 set offsets graph 0.03, graph 0.03, graph 0.03, graph 0.03
 nf = int(system(sprintf("awk 'NR>2 && $1==\"F\"{n++} END{print n+0}' '%s'", xyz)))
-plot fluid u 1:2 w p pt 7 ps (nf < 1000 ? 0.8 : 0.45)*PS lc rgb "#6baed6" t 'fluid (SPH particles)', \
-     walls u 1:2 w l lc rgb "#000000" lw 1.6 t 'cell walls (DEM particles, closed per cell)'
+plot fluid using 1:2 with points pt 7 ps (nf < 1000 ? 0.8 : 0.45)*PS lc rgb "#6baed6" title 'fluid (SPH particles)', \
+     walls using 1:2 with lines lc rgb "#000000" lw 1.6 title 'cell walls (DEM particles, closed per cell)'
 if (!embedded) { unset output }
