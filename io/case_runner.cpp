@@ -56,12 +56,17 @@ class SeriesObserver final : public RunObserver {
   void progress(const Simulation& sim, double distance) override {
     if (opt_.progress) opt_.progress(x_, sim.state().step, sim.state().time, distance);
   }
+  void unstable(const State& good, const Diagnostic& d) override {
+    last_good_ = snapshot_extxyz(good, "last good state before: " + d.message);
+  }
   std::string csv() const { return rows_.str(); }
+  const std::string& last_good() const { return last_good_; }
 
  private:
   const RunOptions& opt_;
   double x_;
   std::ostringstream rows_;
+  std::string last_good_;
 };
 
 std::string cells_csv(const State& s, const SystemMetrics& m, const SystemMetrics* fresh) {
@@ -298,6 +303,7 @@ SceneResult run_scene(const Scene& sc, const RunOptions& opt) {
     if (rec.result.diag.unstable) {
       // Nothing unstable is written as a result: only the diagnostic state.
       atomic_write(base + "unstable.xyz", snapshot_extxyz(s, tag + " " + rec.result.diag.message));
+      if (!obs.last_good().empty()) atomic_write(base + "last_good.xyz", obs.last_good());
       fs::remove(base + "cells.csv");
       fs::remove(base + "final.xyz");
       fs::remove(base + "final.vtk");

@@ -8,33 +8,42 @@ namespace drycell {
 
 bool EquilibriumDetector::sample(double t, const State& s, const SystemMetrics& m, EquilibriumReport& out) {
   const size_t nc = m.cells.size();
-  if (!have_prev_) {
-    have_prev_ = true;
+  // Window means (block averages) of area, pressure and mass: the discrete
+  // walls and fluid jiggle by ~1e-4 of a cell area from sample to sample,
+  // which says nothing about whether the state still drifts.
+  if (sumA_.size() != nc) sumA_.assign(nc, 0.0), sumP_.assign(nc, 0.0);
+  for (size_t k = 0; k < nc; ++k) sumA_[k] += m.cells[k].shape.A, sumP_[k] += m.cells[k].pressure;
+  sumM_ += m.fluid_mass;
+  ++nsum_;
+  if (!have_start_) {
+    have_start_ = true;
     t_prev_ = t;
-    M_prev_ = m.fluid_mass;
-    A_prev_.resize(nc);
-    P_prev_.resize(nc);
-    for (size_t k = 0; k < nc; ++k) A_prev_[k] = m.cells[k].shape.A, P_prev_[k] = m.cells[k].pressure;
     x_prev_ = s.p.x;
     return false;
   }
   if (t - t_prev_ < c_.window * (1 - 1e-9)) return false;
-  EquilibriumReport r;
+  std::vector<double> A(nc), P(nc);
+  for (size_t k = 0; k < nc; ++k) A[k] = sumA_[k] / nsum_, P[k] = sumP_[k] / nsum_;
+  const double M = sumM_ / nsum_;
+  sumA_.assign(nc, 0.0), sumP_.assign(nc, 0.0), sumM_ = 0, nsum_ = 0;
+  EquilibriumReport r{1e30, 1e30, 1e30, 1e30, 0, 1e30};
   double pres = 0, area = 0;
   for (size_t k = 0; k < nc; ++k) {
     const Cell& c = s.cells[k];
-    const double P = m.cells[k].pressure;
     if (osmosis_)
-      pres = std::max(pres, std::abs(P + c.Pi) / std::abs(c.Pi));
-    else
-      pres = std::max(pres, std::abs(P - P_prev_[k]) / std::max(std::abs(c.P_T), 1.0));
-    area = std::max(area, std::abs(m.cells[k].shape.A - A_prev_[k]) / m.cells[k].shape.A);
-    A_prev_[k] = m.cells[k].shape.A;
-    P_prev_[k] = P;
+      pres = std::max(pres, std::abs(P[k] + c.Pi) / std::abs(c.Pi));
+    else if (have_prev_)
+      pres = std::max(pres, std::abs(P[k] - P_prev_[k]) / std::max(std::abs(c.P_T), 1.0));
+    if (have_prev_) area = std::max(area, std::abs(A[k] - A_prev_[k]) / A[k]);
   }
-  r.pressure = pres / c_.pressure_tol;
-  r.area = area / c_.area_tol;
-  r.mass = std::abs(m.fluid_mass - M_prev_) / m.fluid_mass / c_.mass_tol;
+  if (have_prev_) {
+    r.pressure = pres / c_.pressure_tol;
+    r.area = area / c_.area_tol;
+    r.mass = std::abs(M - M_prev_) / M / c_.mass_tol;
+  }
+  A_prev_ = A;
+  P_prev_ = P;
+  M_prev_ = M;
   // Drift, not instantaneous speed: acoustic and wall vibrations of tiny
   // amplitude keep v_rms up long after the geometry has settled. The walls
   // carry every metric; the fluid is held by the pressure and mass criteria
@@ -71,9 +80,10 @@ bool EquilibriumDetector::sample(double t, const State& s, const SystemMetrics& 
   x_prev_ = s.p.x;
   r.speed = drift / c_.speed_tol;
   r.distance = std::max({r.pressure, r.area, r.mass, r.speed});
-  M_prev_ = m.fluid_mass;
   t_prev_ = t;
-  passed_ = (allowed_ && r.distance <= 1.0) ? passed_ + 1 : 0;
+  const bool compared = have_prev_;
+  have_prev_ = true;
+  passed_ = (compared && allowed_ && r.distance <= 1.0) ? passed_ + 1 : 0;
   last_ = out = r;
   return true;
 }
@@ -104,6 +114,15 @@ Diagnostic check_stability(const State& s, const StabilityLimits& lim) {
     if (!p.x.col(i).allFinite() || !p.v.col(i).allFinite() || !std::isfinite(p.mass[i]) ||
         (p.is_fluid(i) && !std::isfinite(p.rho2d[i])))
       return fail(s, "non_finite", p.cell[i], i, NAN, "position, velocity, mass or density is NaN or Inf");
+  }
+  // A quasi-static drying state moves at mm/s; a particle at a tenth of the
+  // sound speed means energy is being pumped in by the numerics.
+  const double c_sound = std::sqrt(7.0 * s.mat.K / s.mat.rho0);
+  for (int i = 0; i < p.size(); ++i) {
+    const double mach = p.v.col(i).norm() / c_sound;
+    if (mach > lim.mach_max)
+      return fail(s, "runaway_speed", p.cell[i], i, mach,
+                  "speed " + std::to_string(mach * c_sound) + " m/s = " + std::to_string(mach) + " of the sound speed");
   }
   for (size_t k = 0; k < s.cells.size(); ++k) {
     const Cell& c = s.cells[k];

@@ -14,8 +14,8 @@ struct EquilibriumCriteria {
   double window = 1e-5;       // s of simulated time between comparisons
   int windows = 2;            // consecutive windows that must all pass
   double pressure_tol = 0.01; // max over cells |P + Pi|/|Pi| (osmosis on), else change/P_T
-  double mass_tol = 1e-4;     // |dM/M| over one window
-  double area_tol = 1e-4;     // max over cells |dA/A| over one window
+  double mass_tol = 1e-4;     // |dM/M| between the means of consecutive windows
+  double area_tol = 1e-4;     // max over cells |dA/A| between the means of consecutive windows
   double speed_tol = 2e-3;    // rms drift speed of the wall particles over one window (m/s)
 };
 
@@ -37,9 +37,12 @@ class EquilibriumDetector {
  private:
   EquilibriumCriteria c_;
   bool osmosis_;
-  bool have_prev_ = false, allowed_ = true;
+  bool have_start_ = false, have_prev_ = false, allowed_ = true;
   double t_prev_ = 0, M_prev_ = 0;
-  std::vector<double> A_prev_, P_prev_;
+  std::vector<double> A_prev_, P_prev_;      // previous window's means
+  std::vector<double> sumA_, sumP_;          // this window's running sums
+  double sumM_ = 0;
+  int nsum_ = 0;
   Eigen::Matrix2Xd x_prev_;
   int passed_ = 0;
   EquilibriumReport last_{1e30, 1e30, 1e30, 1e30, 1e30};
@@ -49,6 +52,7 @@ struct StabilityLimits {
   double rho_low = 0.8, rho_high = 1.25;  // rho/rho0 band
   double Z_low = 0.5, Z_high = 2.0;       // Z/Z0 band
   bool check_escape = true;
+  double mach_max = 0.1;  // max particle speed / sound speed: weakly compressible SPH holds below ~0.1
 };
 
 struct Diagnostic {

@@ -61,15 +61,27 @@ void Neighbours::build(const State& s) {
     cut[f] += skin_;
     cmax = std::max(cmax, cut[f]);
   }
-  // Bins of size cmax over the bounding box.
-  Eigen::Vector2d lo = s.p.x.rowwise().minCoeff(), hi = s.p.x.rowwise().maxCoeff();
-  const int nx = std::max(1, static_cast<int>((hi.x() - lo.x()) / cmax) + 1);
-  const int ny = std::max(1, static_cast<int>((hi.y() - lo.y()) / cmax) + 1);
+  // Bins of size cmax over the bounding box. A blown-up state (NaN, or
+  // particles flung far away) must not make the grid huge: the bin count is
+  // capped (bins just get larger) and non-finite positions go to bin 0; the
+  // stability guard reports such a state at its next check.
+  Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+  for (int i = 0; i < n; ++i)
+    if (s.p.x.col(i).allFinite()) lo = lo.cwiseMin(s.p.x.col(i)), hi = hi.cwiseMax(s.p.x.col(i));
+  if (!(hi.x() >= lo.x())) lo = hi = Eigen::Vector2d::Zero();
+  const double max_bins = 4.0 * n + 64;
+  double cell = cmax;
+  while (((hi.x() - lo.x()) / cell + 1) * ((hi.y() - lo.y()) / cell + 1) > max_bins) cell *= 2;
+  const int nx = std::max(1, static_cast<int>((hi.x() - lo.x()) / cell) + 1);
+  const int ny = std::max(1, static_cast<int>((hi.y() - lo.y()) / cell) + 1);
   bin_of_.resize(n);
   bin_start_.assign(static_cast<size_t>(nx) * ny + 1, 0);
   for (int i = 0; i < n; ++i) {
-    const int bx = std::min(nx - 1, static_cast<int>((s.p.x(0, i) - lo.x()) / cmax));
-    const int by = std::min(ny - 1, static_cast<int>((s.p.x(1, i) - lo.y()) / cmax));
+    int bx = 0, by = 0;
+    if (s.p.x.col(i).allFinite()) {
+      bx = std::clamp(static_cast<int>((s.p.x(0, i) - lo.x()) / cell), 0, nx - 1);
+      by = std::clamp(static_cast<int>((s.p.x(1, i) - lo.y()) / cell), 0, ny - 1);
+    }
     bin_of_[i] = by * nx + bx;
     ++bin_start_[bin_of_[i] + 1];
   }

@@ -21,7 +21,9 @@ StateResult run_state(Simulation& sim, double x_from, double x_to, const DryingC
   const double moved_start = s.mass_transferred;
   EquilibriumReport rep;
   double dt = rc.dt > 0 ? rc.dt : rc.dt_factor * sim.stable_dt();
+  const double dt_first = dt;
   res.dt_min = res.dt_max = dt;
+  State last_good = s;  // copied at every passing check (same sizes: no reallocation)
   for (;;) {
     const double tin = s.time - start;
     apply_dryness(s, dry, x_from, x_to, tin);
@@ -29,11 +31,22 @@ StateResult run_state(Simulation& sim, double x_from, double x_to, const DryingC
     const long n = s.step - step0;
     if (n % rc.check_interval == 0) {
       Diagnostic d = check_stability(s, rc.stab);
+      if (!d.unstable && rc.dt <= 0 && dt < 1e-3 * dt_first) {
+        d.unstable = true;
+        d.check = "dt_collapse";
+        d.step = s.step;
+        d.time = s.time;
+        d.value = dt;
+        d.message = "dt_collapse at step " + std::to_string(s.step) + ": adaptive step " + std::to_string(dt) +
+                    " s fell below 1e-3 of its start value";
+      }
       if (d.unstable) {
         res.diag = d;
         res.stop_reason = "unstable";
+        if (obs) obs->unstable(last_good, d);
         break;
       }
+      last_good = s;
       const bool sample_now = rc.sample_interval > 0 && n % rc.sample_interval == 0;
       SystemMetrics m = measure(s, sim.neighbours(), sample_now);
       eq.sample(s.time, s, m, rep);

@@ -44,6 +44,8 @@ class RunObserver {
   virtual void sample(const Simulation&, const SystemMetrics&, const EquilibriumReport&, double /*dt*/) {}
   virtual void snapshot(const Simulation&) {}
   virtual void progress(const Simulation&, double /*distance*/) {}
+  // The state at the last check that passed, when a guard fires.
+  virtual void unstable(const State& /*last_good*/, const Diagnostic&) {}
 };
 
 StateResult run_state(Simulation& sim, double x_from, double x_to, const DryingControl& dry,

@@ -1,0 +1,147 @@
+// The stability guard catches injected faults and says where and when; a run
+// that blows up is marked unstable and writes no results.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "helpers.hpp"
+#include "io/case_runner.hpp"
+#include "model/monitors.hpp"
+#include "model/run_state.hpp"
+
+using namespace drycell;
+using namespace drycell::test;
+
+namespace {
+
+State settled_cell() {
+  State s = make_state(apple(), 6);
+  for (int i = 0; i < s.p.size(); ++i) s.p.rho[i] = s.p.is_fluid(i) ? s.mat.rho0 : 0.0;
+  return s;
+}
+
+int first_fluid(const State& s, int cell) { return s.cells[cell].fluid_begin; }
+
+}  // namespace
+
+TEST(StabilityGuard, CleanSetUpPasses) {
+  const State s = settled_cell();
+  const Diagnostic d = check_stability(s, StabilityLimits{});
+  EXPECT_FALSE(d.unstable) << d.message;
+}
+
+TEST(StabilityGuard, CatchesInjectedNaN) {
+  State s = settled_cell();
+  const int i = first_fluid(s, 0) + 7;
+  s.p.x(0, i) = std::nan("");
+  s.step = 1234;
+  const Diagnostic d = check_stability(s, StabilityLimits{});
+  ASSERT_TRUE(d.unstable);
+  EXPECT_EQ(d.check, "non_finite");
+  EXPECT_EQ(d.particle, i);
+  EXPECT_EQ(d.cell, 0);
+  EXPECT_EQ(d.step, 1234);
+  EXPECT_NE(d.message.find("step 1234"), std::string::npos) << d.message;
+}
+
+TEST(StabilityGuard, CatchesFluidPushedThroughTheWall) {
+  State s = settled_cell();
+  const int i = first_fluid(s, 0);
+  const auto poly = wall_polygon(s, 0);
+  const Shape sh = polygon_shape(poly);
+  // Put the particle 1.1 radii from the centre: outside the ring.
+  s.p.x.col(i) = sh.centroid + Eigen::Vector2d(0.55 * sh.D * 1.1 / 0.5 * 0.5, 0.0);
+  ASSERT_FALSE(point_in_polygon(s.p.x.col(i), poly));
+  const Diagnostic d = check_stability(s, StabilityLimits{});
+  ASSERT_TRUE(d.unstable);
+  EXPECT_EQ(d.check, "fluid_escaped");
+  EXPECT_EQ(d.particle, i);
+}
+
+TEST(StabilityGuard, CatchesWallInsideAnotherCell) {
+  State s = make_state(apple(), 6, {2});
+  for (int i = 0; i < s.p.size(); ++i) s.p.rho[i] = s.p.is_fluid(i) ? s.mat.rho0 : 0.0;
+  const Shape other = polygon_shape(wall_polygon(s, 1));
+  const int k = s.cells[0].wall_begin + 3;
+  s.p.x.col(k) = other.centroid;  // a wall particle of cell 0 in the middle of cell 1
+  const Diagnostic d = check_stability(s, StabilityLimits{});
+  ASSERT_TRUE(d.unstable);
+  // The fluid test runs first; the moved wall particle can also leave cell 0's
+  // own fluid outside its (now folded) ring. Either guard names the fault.
+  EXPECT_TRUE(d.check == "cells_interpenetrate" || d.check == "fluid_escaped") << d.check;
+}
+
+TEST(StabilityGuard, CatchesDensityOutOfBand) {
+  State s = settled_cell();
+  const int i = first_fluid(s, 0) + 3;
+  s.p.rho[i] = 1.4 * s.mat.rho0;
+  const Diagnostic d = check_stability(s, StabilityLimits{});
+  ASSERT_TRUE(d.unstable);
+  EXPECT_EQ(d.check, "density_band");
+  EXPECT_NEAR(d.value, 1.4, 1e-12);
+}
+
+TEST(StabilityGuard, CatchesRunawaySpeed) {
+  State s = settled_cell();
+  const int i = first_fluid(s, 0) + 5;
+  s.p.v(1, i) = 100.0;  // m/s: 0.27 of the sound speed (374 m/s)
+  const Diagnostic d = check_stability(s, StabilityLimits{});
+  ASSERT_TRUE(d.unstable);
+  EXPECT_EQ(d.check, "runaway_speed");
+}
+
+// A NaN injected mid-run stops the state at the next check with the step.
+TEST(StabilityGuard, RunStopsAtInjectedNaN) {
+  const Scene sc = load_scene(source_path("cases/single_cell/apple_fresh_coarse.toml"));
+  Simulation sim(state_for_scene(sc), sc.effects_fresh);
+  for (int n = 0; n < 250; ++n) sim.step(sc.run.dt);
+  sim.state().p.v(0, sim.state().cells[0].fluid_begin) = std::nan("");
+  RunControl rc = sc.run;
+  rc.max_steps = 1000;
+  const StateResult r = run_state(sim, 1.0, 1.0, sc.drying, rc, nullptr);
+  EXPECT_EQ(r.stop_reason, "unstable");
+  EXPECT_FALSE(r.equilibrium);
+  EXPECT_EQ(r.diag.check, "non_finite");
+  EXPECT_EQ(r.diag.step, 250);  // caught at the first check, before any step
+}
+
+// A time step ten times the acoustic limit blows the cell up; the guard
+// catches it, the state folder holds the diagnostic and the last good state,
+// and no result files.
+TEST(StabilityGuard, UnstableRunWritesNoResults) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "drycell_unstable_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ifstream in(source_path("cases/single_cell/apple_fresh_coarse.toml"));
+  std::stringstream txt;
+  txt << in.rdbuf();
+  std::string t = txt.str();
+  const std::string from = "dt = 5e-9", to = "dt = 1e-7";
+  ASSERT_NE(t.find(from), std::string::npos);
+  t.replace(t.find(from), from.size(), to);
+  const std::string mat = "material = \"../materials/apple.toml\"";
+  ASSERT_NE(t.find(mat), std::string::npos);
+  t.replace(t.find(mat), mat.size(), "material = \"" + source_path("cases/materials/apple.toml") + "\"");
+  std::ofstream((dir / "case.toml").string()) << t;
+  const Scene sc = load_scene((dir / "case.toml").string());
+  RunOptions opt;
+  opt.out_dir = (dir / "out").string();
+  const SceneResult res = run_scene(sc, opt);
+  ASSERT_EQ(res.states.size(), 1u);
+  const auto& r = res.states[0].result;
+  EXPECT_EQ(r.stop_reason, "unstable") << r.diag.message;
+  EXPECT_FALSE(res.all_equilibrium);
+  const fs::path st = dir / "out" / "state_1.00";
+  EXPECT_TRUE(fs::exists(st / "summary.json"));
+  EXPECT_TRUE(fs::exists(st / "unstable.xyz"));
+  EXPECT_TRUE(fs::exists(st / "last_good.xyz"));
+  EXPECT_FALSE(fs::exists(st / "cells.csv"));
+  EXPECT_FALSE(fs::exists(st / "final.xyz"));
+  std::ifstream js((st / "summary.json").string());
+  std::stringstream j;
+  j << js.rdbuf();
+  EXPECT_NE(j.str().find("\"diagnostic\""), std::string::npos);
+  fs::remove_all(dir);
+}
