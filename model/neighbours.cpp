@@ -70,7 +70,8 @@ void Neighbours::build(const State& s) {
     if (s.p.x.col(i).allFinite()) lo = lo.cwiseMin(s.p.x.col(i)), hi = hi.cwiseMax(s.p.x.col(i));
   if (!(hi.x() >= lo.x())) lo = hi = Eigen::Vector2d::Zero();
   const double max_bins = 4.0 * n + 64;
-  double cell = cmax;
+  // No family requested: one bin (the lists stay empty).
+  double cell = cmax > 0 ? cmax : std::max({hi.x() - lo.x(), hi.y() - lo.y(), 1e-12}) * 2;
   while (((hi.x() - lo.x()) / cell + 1) * ((hi.y() - lo.y()) / cell + 1) > max_bins) cell *= 2;
   const int nx = std::max(1, static_cast<int>((hi.x() - lo.x()) / cell) + 1);
   const int ny = std::max(1, static_cast<int>((hi.y() - lo.y()) / cell) + 1);

@@ -13,6 +13,7 @@ add_executable(drycell_tests
   test_case_errors.cpp
   test_composition.cpp
   test_stability_guard.cpp
+  test_tissue.cpp
 )
 target_link_libraries(drycell_tests PRIVATE drycell_io GTest::gtest_main)
 target_compile_definitions(drycell_tests PRIVATE
