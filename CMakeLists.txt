@@ -19,7 +19,7 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 
 # The git revision is written into every summary.json (provenance).
-execute_process(COMMAND git rev-parse --short=12 HEAD
+execute_process(COMMAND git describe --always --dirty --abbrev=12
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE DRYCELL_GIT_REV
   OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT DRYCELL_GIT_REV)

@@ -14,6 +14,7 @@ add_executable(drycell_tests
   test_composition.cpp
   test_stability_guard.cpp
   test_tissue.cpp
+  test_calibration.cpp
 )
 target_link_libraries(drycell_tests PRIVATE drycell_io GTest::gtest_main)
 target_compile_definitions(drycell_tests PRIVATE

@@ -144,7 +144,7 @@ std::vector<CheckResult> run_checks(const std::vector<CaseRun>& runs, const Refe
     double mb = 0;
     for (const auto& s : c.states) mb = std::max(mb, std::abs(s.mass_balance));
     b.add("mass_balance", "fluid mass = start + integrated transfer", c.name, !c.states.empty(),
-          mb <= cfg.mass_balance_tol, "max |error| " + fmt(mb), "0", fmt(cfg.mass_balance_tol),
+          mb <= cfg.mass_balance_tol, "max abs error " + fmt(mb), "0", fmt(cfg.mass_balance_tol),
           "the integrator adds exactly what it integrates: anything above round-off is lost or created mass");
 
     double wm = 0;
@@ -186,7 +186,7 @@ std::vector<CheckResult> run_checks(const std::vector<CaseRun>& runs, const Refe
       }
       b.add("trend", t.quantity + " direction against " + t.source, t.material + " " + scene, applicable, all,
             measured.empty() ? "no equilibrium states" : measured, t.direction + " (" + t.x_range + ")",
-            "change over " + std::string(final_stage ? "last step" : "range") + "; |change| <= " + fmt(cfg.flat) + " is constant",
+            "change over " + std::string(final_stage ? "last step" : "range") + "; abs(change) <= " + fmt(cfg.flat) + " is constant",
             porosity ? "open pores only: the paper itself predicts porosity falls where experiments see it rise"
                      : "direction stated in the source's abstract");
     }

@@ -1,5 +1,6 @@
 #include "runner.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
@@ -62,6 +63,15 @@ void run_cases(std::vector<CaseRun>& runs, const RunnerOptions& opt) {
     r.reused = fs::exists(key_file) && fs::exists(r.folder + "/sweep.csv") && slurp(key_file) == key;
     if (!r.reused) todo.push_back(k);
   }
+  // Largest cases first, so the small ones fill the tail and no core idles.
+  std::vector<double> cost(runs.size(), 0.0);
+  for (size_t k : todo) {
+    const Scene sc = load_scene(opt.root + "/" + runs[k].case_file);
+    int cells = 0;
+    for (int n : sc.layout.row_counts) cells += n;
+    cost[k] = static_cast<double>(cells) * sc.layout.per_side * sc.layout.per_side * sc.states.size();
+  }
+  std::stable_sort(todo.begin(), todo.end(), [&](size_t a, size_t b) { return cost[a] > cost[b]; });
   std::atomic<size_t> next{0};
   std::mutex io;
   auto worker = [&]() {
