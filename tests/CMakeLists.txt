@@ -15,8 +15,9 @@ add_executable(drycell_tests
   test_stability_guard.cpp
   test_tissue.cpp
   test_calibration.cpp
+  test_checks.cpp
 )
-target_link_libraries(drycell_tests PRIVATE drycell_io GTest::gtest_main)
+target_link_libraries(drycell_tests PRIVATE drycell_validation GTest::gtest_main)
 target_compile_definitions(drycell_tests PRIVATE
   DRYCELL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   DRYCELL_BINARY="$<TARGET_FILE:drycell>")
