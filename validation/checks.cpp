@@ -94,10 +94,15 @@ std::string direction(double change, double flat) {
 
 bool direction_matches(const std::string& lit, const std::string& model) {
   if (lit.find("slightly decreasing") != std::string::npos) return model == "decreasing" || model == "constant";
-  if (lit.find("constant") != std::string::npos || lit.find("unchanged") != std::string::npos) return model == "constant";
-  if (lit.find("decreasing") != std::string::npos) return model == "decreasing";
-  if (lit.find("increasing") != std::string::npos) return model == "increasing";
-  return false;
+  // The first direction word states the trend ("increasing linearly ... then constant" is increasing).
+  size_t best = std::string::npos;
+  std::string word;
+  for (const char* w : {"increasing", "decreasing", "constant", "unchanged"}) {
+    const size_t at = lit.find(w);
+    if (at < best) best = at, word = w;
+  }
+  if (word == "unchanged") word = "constant";
+  return !word.empty() && model == word;
 }
 
 std::vector<CheckResult> run_checks(const std::vector<CaseRun>& runs, const Reference& ref, const CheckConfig& cfg) {
@@ -196,12 +201,30 @@ std::vector<CheckResult> run_checks(const std::vector<CaseRun>& runs, const Refe
   for (const auto& p : ref.points) {
     const auto mit = metrics().find(p.quantity);
     if (p.x >= 1.0) {
-      // Fresh absolute values: compare the fresh model cell (single-cell cases, then tissues).
-      std::map<std::string, int> unit_index = {{"A_um2", 0}, {"D_um", 1}, {"P_um", 2}, {"R", 3}, {"EL", 4}, {"C", 5}};
-      if (!unit_index.count(p.quantity)) continue;
-      b.add("fresh_shape", p.quantity + " of the fresh cell against " + p.source, p.material, false, false,
-            "see fresh cells.csv", fmt(p.value), "+-" + fmt(cfg.shape_band * 100) + " %",
-            "absolute fresh shapes are read from per-cell files in the report; the idealised honeycomb is regular by construction");
+      // Fresh absolute values against the fresh model cells (mean over cells).
+      const std::map<std::string, std::function<double(const StateRow&)>> abs_metric = {
+          {"A_um2", [](const StateRow& r) { return r.mean_A_um2; }}, {"D_um", [](const StateRow& r) { return r.mean_D_um; }},
+          {"P_um", [](const StateRow& r) { return r.mean_P_um; }},   {"R", [](const StateRow& r) { return r.mean_R; }},
+          {"EL", [](const StateRow& r) { return r.mean_EL; }},       {"C", [](const StateRow& r) { return r.mean_C; }}};
+      const auto am = abs_metric.find(p.quantity);
+      if (am == abs_metric.end()) continue;
+      for (const std::string scene : {"tissue", "single_cell"}) {
+        std::string measured;
+        bool ok = true, app = false;
+        for (const auto* c : select(runs, p.material, scene)) {
+          const StateRow* f = c->at(1.0);
+          if (!f || !f->equilibrium || f->cell_consistency.empty()) continue;
+          app = true;
+          const double v = am->second(*f);
+          ok = ok && std::abs(v - p.value) <= cfg.shape_band * std::abs(p.value);
+          measured += (measured.empty() ? "" : "; ") + c->variant + " " + fmt(v, 3);
+          if (scene == "single_cell") break;  // every single-cell case has the same fresh state
+        }
+        b.add("fresh_shape", p.quantity + " of the fresh cell against " + p.source, p.material + " " + scene, app, ok,
+              measured.empty() ? "no fresh state" : measured, fmt(p.value) + " (" + p.kind + ")",
+              "+-" + fmt(cfg.shape_band * 100) + " %",
+              "stated without uncertainty; a 10 % band flags only differences a reader would call large. The model's cells start as regular hexagons");
+      }
       continue;
     }
     if (mit == metrics().end()) continue;

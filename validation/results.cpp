@@ -40,10 +40,20 @@ double num(const std::string& s) { return s.empty() ? NAN : std::strtod(s.c_str(
 
 void read_cells(const std::string& path, StateRow& row) {
   if (!std::filesystem::exists(path)) return;  // unstable states write no cells.csv
-  io::CSVReader<1, io::trim_chars<' '>, io::no_quote_escape<','>> in(path);
-  in.read_header(io::ignore_extra_column, "consistency_interior_mean");
-  std::string c;
-  while (in.read_row(c)) row.cell_consistency.push_back(num(c));
+  io::CSVReader<7, io::trim_chars<' '>, io::no_quote_escape<','>> in(path);
+  in.read_header(io::ignore_extra_column, "consistency_interior_mean", "A_m2", "P_m", "D_m", "R", "EL", "C");
+  std::string c, A, P, D, R, EL, C;
+  int n = 0;
+  while (in.read_row(c, A, P, D, R, EL, C)) {
+    row.cell_consistency.push_back(num(c));
+    row.mean_A_um2 += num(A) * 1e12, row.mean_P_um += num(P) * 1e6, row.mean_D_um += num(D) * 1e6;
+    row.mean_R += num(R), row.mean_EL += num(EL), row.mean_C += num(C);
+    ++n;
+  }
+  if (n) {
+    row.mean_A_um2 /= n, row.mean_P_um /= n, row.mean_D_um /= n;
+    row.mean_R /= n, row.mean_EL /= n, row.mean_C /= n;
+  }
 }
 
 }  // namespace

@@ -18,6 +18,7 @@ struct StateRow {
   std::string stop_reason, diagnostic;
   long particles = 0, cells = 0;
   std::vector<double> cell_consistency;  // per cell: interior mean (NaN if no interior particle)
+  double mean_A_um2 = 0, mean_P_um = 0, mean_D_um = 0, mean_R = 0, mean_EL = 0, mean_C = 0;  // absolute, over cells
 };
 
 struct CaseRun {
