@@ -1,0 +1,304 @@
+// drycell_bench: timings of the solver on the real case files (bench/README.md).
+//
+// Every benchmark starts from the same warmed state of its case: the set-up
+// state of the case file run for kWarmSteps steps with every effect the case
+// lists (fresh state), so particles are off the perfect lattice and the
+// neighbour lists have their working size. Times are wall-clock
+// (UseRealTime: the solver is OpenMP parallel). Counters:
+//   particles             particles in the state
+//   omp_threads           omp_get_max_threads() while the benchmark ran
+//                         (not "threads": Google Benchmark already writes a
+//                         "threads" field of its own into the JSON)
+//   particle_steps_per_s  particles x iterations / wall time
+//
+// Every name ends in /threads:N, the OpenMP thread count it runs at.
+//   NeighbourBuild/<case>     configure + build of the lists every listed effect requests
+//   FluidPass/<case>          compute_rates with only the SPH fluid effects
+//   WallPass/<case>           compute_rates with only the wall effects
+//   TissuePass/<case>         compute_rates with only pectin + cell_cell_repulsion
+//   Step/<case>               one full Simulation::step, every effect
+//   StepWithout/<effect>      the paper tissue step with that effect removed (1 thread)
+//   Effect/<effect>           that effect's apply() alone on the paper tissue
+//                             (lists built, inside the full simulation; 1 thread)
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "io/case_runner.hpp"
+#include "io/scene.hpp"
+#include "model/drying.hpp"
+#include "model/geometry.hpp"
+#include "model/registry.hpp"
+#include "model/simulation.hpp"
+
+#ifndef DRYCELL_SOURCE_DIR
+#define DRYCELL_SOURCE_DIR "."
+#endif
+
+namespace {
+
+using drycell::Simulation;
+using drycell::State;
+
+constexpr int kWarmSteps = 300;
+const std::string kPaperTissue = "apple_dense_paper";
+
+struct CaseSpec {
+  std::string key;   // used in benchmark names
+  std::string file;  // relative to the source tree
+  bool tissue;
+};
+
+const std::vector<CaseSpec>& cases() {
+  static const std::vector<CaseSpec> c = {
+      {"apple_fresh_coarse", "cases/single_cell/apple_fresh_coarse.toml", false},
+      {"apple_fresh_paper", "cases/single_cell/apple_fresh_paper.toml", false},
+      {"apple_dense_quick", "cases/tissue/apple_dense_quick.toml", true},
+      {"apple_dense_paper", "cases/tissue/apple_dense_paper.toml", true},
+  };
+  return c;
+}
+
+const std::vector<std::string> kFluid = {"continuity", "equation_of_state", "pressure_force", "viscous_force"};
+const std::vector<std::string> kWall = {"wall_stiffness",       "wall_damping",          "wall_bending",
+                                        "wall_fluid_repulsion", "wall_fluid_attraction", "wall_wall_repulsion"};
+const std::vector<std::string> kTissue = {"pectin", "cell_cell_repulsion"};
+
+std::string source_dir() {
+  if (const char* e = std::getenv("DRYCELL_SOURCE_DIR"); e && *e) return e;
+  return DRYCELL_SOURCE_DIR;
+}
+
+// A case after set-up and warm-up; built once, on first use.
+struct Prepared {
+  drycell::Scene scene;
+  State warm;
+  double dt = 0;
+};
+
+const Prepared& prepared(const std::string& key) {
+  static std::map<std::string, std::unique_ptr<Prepared>> cache;
+  auto it = cache.find(key);
+  if (it != cache.end()) return *it->second;
+  const auto spec = std::find_if(cases().begin(), cases().end(), [&](const CaseSpec& c) { return c.key == key; });
+  if (spec == cases().end()) throw std::runtime_error("unknown case " + key);
+  auto p = std::make_unique<Prepared>();
+  try {
+    p->scene = drycell::load_scene(source_dir() + "/" + spec->file);
+  } catch (const drycell::CaseError& e) {
+    throw std::runtime_error(e.what());
+  }
+  const auto& sc = p->scene;
+  State s = drycell::build_state(sc.material, sc.layout);  // sets D_setup
+  s.c.relaxation_time = sc.relaxation_time;                 // used only if relaxation_damping is listed
+  drycell::apply_dryness(s, sc.drying, 1.0, 1.0, 0.0);      // fresh state, as run_state does
+  Simulation sim(std::move(s), sc.effects_fresh);
+  p->dt = sc.run.dt > 0 ? sc.run.dt : sc.run.dt_factor * sim.stable_dt();
+  for (int k = 0; k < kWarmSteps; ++k) sim.step(p->dt);
+  p->warm = sim.state();
+  return *cache.emplace(key, std::move(p)).first->second;
+}
+
+// The listed effects of the case that are in `keep`, in the case's order.
+std::vector<std::string> subset(const std::vector<std::string>& listed, const std::vector<std::string>& keep) {
+  std::vector<std::string> out;
+  for (const auto& e : listed)
+    if (std::find(keep.begin(), keep.end(), e) != keep.end()) out.push_back(e);
+  return out;
+}
+
+std::vector<std::string> without(const std::vector<std::string>& listed, const std::string& drop) {
+  std::vector<std::string> out;
+  for (const auto& e : listed)
+    if (e != drop) out.push_back(e);
+  return out;
+}
+
+// Sets the OpenMP thread count for one benchmark run, restores it after.
+class Threads {
+ public:
+  explicit Threads(int n) : prev_(omp_get_max_threads()) {
+    if (n > 0) omp_set_num_threads(n);
+  }
+  ~Threads() { omp_set_num_threads(prev_); }
+  Threads(const Threads&) = delete;
+  Threads& operator=(const Threads&) = delete;
+
+ private:
+  int prev_;
+};
+
+void counters(benchmark::State& st, int particles) {
+  st.counters["particles"] = particles;
+  st.counters["omp_threads"] = omp_get_max_threads();
+  st.counters["particle_steps_per_s"] =
+      benchmark::Counter(static_cast<double>(particles) * static_cast<double>(st.iterations()),
+                         benchmark::Counter::kIsRate);
+}
+
+bool finite(const State& s) { return s.p.x.allFinite() && s.p.v.allFinite(); }
+
+// Runs `body(st)` with preparation errors reported as skipped benchmarks.
+template <class F>
+void guarded(benchmark::State& st, F&& body) {
+  try {
+    body(st);
+  } catch (const std::exception& e) {
+    st.SkipWithError(e.what());
+  }
+}
+
+void bm_neighbour_build(benchmark::State& st, std::string key, int threads) {
+  guarded(st, [&](benchmark::State& st) {
+    Threads scope(threads);
+    const Prepared& p = prepared(key);
+    Simulation sim(p.warm, p.scene.effects_fresh);
+    for (auto _ : st) {
+      sim.refresh_neighbours();
+      benchmark::DoNotOptimize(sim.neighbours().builds());
+    }
+    counters(st, sim.state().p.size());
+    // Candidate partners per fluid particle (cut-off 2h plus the skin, both directions).
+    const auto& nb = sim.neighbours();
+    st.counters["ff_pairs_per_fluid"] =
+        static_cast<double>(nb.pair_count(drycell::Family::FluidFluid)) / std::max(1, sim.state().n_fluid());
+  });
+}
+
+// compute_rates with a subset of the case's effects (no integration: the
+// state stays the warmed one, the lists are built once).
+void bm_pass(benchmark::State& st, std::string key, std::vector<std::string> keep, int threads) {
+  guarded(st, [&](benchmark::State& st) {
+    Threads scope(threads);
+    const Prepared& p = prepared(key);
+    const auto list = subset(p.scene.effects_fresh, keep);
+    if (list.empty()) { st.SkipWithError("case lists none of these effects"); return; }
+    if (const auto err = drycell::check_effect_list(list); !err.empty()) { st.SkipWithError(err.c_str()); return; }
+    Simulation sim(p.warm, list);
+    for (auto _ : st) {
+      sim.compute_rates(p.dt);
+      benchmark::DoNotOptimize(sim.state().p.f.data());
+      benchmark::ClobberMemory();
+    }
+    counters(st, sim.state().p.size());
+  });
+}
+
+void bm_step(benchmark::State& st, std::string key, std::vector<std::string> list, int threads) {
+  guarded(st, [&](benchmark::State& st) {
+    Threads scope(threads);
+    const Prepared& p = prepared(key);
+    Simulation sim(p.warm, list);
+    const long builds0 = sim.neighbours().builds();
+    for (auto _ : st) {
+      sim.step(p.dt);
+      benchmark::ClobberMemory();
+    }
+    if (!finite(sim.state())) { st.SkipWithError("state went non-finite"); return; }
+    counters(st, sim.state().p.size());
+    // Neighbour list rebuilds per 1000 steps (part of the step's cost).
+    st.counters["nb_builds_per_kstep"] =
+        1000.0 * static_cast<double>(sim.neighbours().builds() - builds0) / std::max<double>(1, st.iterations());
+  });
+}
+
+// One effect's apply() alone, on the warmed paper tissue with every list built.
+void bm_effect(benchmark::State& st, std::string key, std::string effect, int threads) {
+  guarded(st, [&](benchmark::State& st) {
+    Threads scope(threads);
+    const Prepared& p = prepared(key);
+    Simulation sim(p.warm, p.scene.effects_fresh);
+    sim.compute_rates(p.dt);  // geometry, rho and pressure as in a step
+    drycell::Effect* e = nullptr;
+    for (const auto& u : sim.effects())
+      if (u->name() == effect) e = u.get();
+    if (!e) { st.SkipWithError("effect not listed"); return; }
+    for (auto _ : st) {
+      e->apply(sim.state(), sim.neighbours(), p.dt);
+      benchmark::ClobberMemory();
+    }
+    counters(st, sim.state().p.size());
+  });
+}
+
+// Effect lists are known only after the case files are read; a case that
+// does not load is still registered and then reported as skipped.
+std::vector<std::string> listed(const std::string& file) {
+  try {
+    return drycell::load_scene(source_dir() + "/" + file).effects_fresh;
+  } catch (const drycell::CaseError&) {
+    return {};
+  }
+}
+
+bool exists(const std::string& file) { return std::ifstream(source_dir() + "/" + file).good(); }
+
+void register_all() {
+  auto opts = [](benchmark::internal::Benchmark* b) {
+    b->UseRealTime()->Unit(benchmark::kMicrosecond);
+  };
+  auto sfx = [](int t) { return "/threads:" + std::to_string(t); };
+  std::vector<int> thread_counts = {1, 2};
+  if (omp_get_max_threads() > 2) thread_counts.push_back(omp_get_max_threads());
+
+  std::vector<CaseSpec> present;
+  for (const auto& c : cases()) {
+    if (exists(c.file)) present.push_back(c);
+    else std::fprintf(stderr, "drycell_bench: %s/%s not found: its benchmarks are not registered\n",
+                      source_dir().c_str(), c.file.c_str());
+  }
+  // Passes and builds: 1 thread everywhere; tissues (above the solver's
+  // OpenMP size thresholds) also at every other thread count.
+  for (const auto& c : present)
+    for (int t : thread_counts) {
+      if (t > 1 && !c.tissue) continue;
+      opts(benchmark::RegisterBenchmark(("NeighbourBuild/" + c.key + sfx(t)).c_str(), bm_neighbour_build, c.key, t));
+      opts(benchmark::RegisterBenchmark(("FluidPass/" + c.key + sfx(t)).c_str(), bm_pass, c.key, kFluid, t));
+      opts(benchmark::RegisterBenchmark(("WallPass/" + c.key + sfx(t)).c_str(), bm_pass, c.key, kWall, t));
+      if (c.tissue)
+        opts(benchmark::RegisterBenchmark(("TissuePass/" + c.key + sfx(t)).c_str(), bm_pass, c.key, kTissue, t));
+    }
+  for (const auto& c : present) {
+    const auto list = listed(c.file);
+    for (int t : thread_counts)
+      opts(benchmark::RegisterBenchmark(("Step/" + c.key + sfx(t)).c_str(), bm_step, c.key, list, t));
+  }
+  // The per-effect breakdown runs at 1 thread: work per step, which a shared
+  // machine reproduces to a few percent (bench/README.md "Noise").
+  const auto paper = std::find_if(present.begin(), present.end(),
+                                  [](const CaseSpec& c) { return c.key == kPaperTissue; });
+  if (paper == present.end()) return;
+  const auto all = listed(paper->file);
+  for (const auto& e : all) {
+    const auto rest = without(all, e);
+    // A removal that leaves a dependency unmet is not a valid composition.
+    if (!drycell::check_effect_list(rest).empty()) continue;
+    opts(benchmark::RegisterBenchmark(("StepWithout/" + e + sfx(1)).c_str(), bm_step, paper->key, rest, 1));
+  }
+  for (const auto& e : all)
+    opts(benchmark::RegisterBenchmark(("Effect/" + e + sfx(1)).c_str(), bm_effect, paper->key, e, 1));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::AddCustomContext("drycell_git_revision", drycell::git_revision());
+  benchmark::AddCustomContext("omp_max_threads", std::to_string(omp_get_max_threads()));
+  benchmark::AddCustomContext("warm_steps", std::to_string(kWarmSteps));
+  register_all();
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
