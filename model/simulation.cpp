@@ -34,23 +34,19 @@ void Simulation::compute_rates(double dt) {
   p.drho2d.setZero();
   p.dmass.setZero();
   update_cell_geometry(s_);
-  bool thermo_done = false;
-  for (const auto& e : effects_) {
-    if (e->stage() != Stage::Geometry && !thermo_done) {
-      // Geometry is settled (h, Z): the 3-D density follows rho = rho*/Z
-      // (eq. A.14 in closed form, decision D3), and lists are checked.
-      for (const Cell& c : s_.cells)
-        for (int i = c.fluid_begin; i < c.fluid_begin + c.fluid_count; ++i) p.rho[i] = p.rho2d[i] / c.Z;
-      if (nb_.needs_rebuild(s_)) nb_.build(s_);
-      thermo_done = true;
-    }
-    e->apply(s_, nb_, dt);
-  }
-  if (!thermo_done) {
+  // Once geometry is settled (h, Z): the 3-D density follows rho = rho*/Z
+  // (eq. A.14 in closed form, decision D3), and the lists are checked.
+  auto settle = [&] {
     for (const Cell& c : s_.cells)
       for (int i = c.fluid_begin; i < c.fluid_begin + c.fluid_count; ++i) p.rho[i] = p.rho2d[i] / c.Z;
     if (nb_.needs_rebuild(s_)) nb_.build(s_);
+  };
+  bool settled = false;
+  for (const auto& e : effects_) {
+    if (e->stage() != Stage::Geometry && !settled) settle(), settled = true;
+    e->apply(s_, nb_, dt);
   }
+  if (!settled) settle();
 }
 
 void Simulation::step(double dt) {
