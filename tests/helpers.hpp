@@ -32,16 +32,14 @@ inline const Material& grape() {
   return m;
 }
 
-// build_state plus what run_scene adds before the first state: cell geometry
-// and the set-up mean diameter D_setup that smoothing_length divides by.
+// build_state (which also sets D_setup, the set-up mean diameter) plus the
+// cell geometry run_scene refreshes before the first state.
 inline State make_state(const Material& m, int per_side, std::vector<int> rows = {1}) {
   Layout lay;
   lay.per_side = per_side;
   lay.row_counts = std::move(rows);
   State s = build_state(m, lay);
   update_cell_geometry(s);
-  s.D_setup = 0;
-  for (const auto& c : s.cells) s.D_setup += std::sqrt(4.0 * c.area / M_PI) / s.cells.size();
   return s;
 }
 

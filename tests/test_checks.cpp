@@ -56,8 +56,11 @@ TEST(Checks, HealthyResultsPassTheRequiredGroups) {
   CheckConfig cfg;
   cfg.required = {"equilibrium", "consistency"};
   const auto cs = run_checks(healthy(), ref, cfg);
-  for (const auto& c : cs)
-    if (c.required) EXPECT_EQ(c.verdict, "PASS") << c.id << " " << c.measured;
+  for (const auto& c : cs) {
+    if (c.required) {
+      EXPECT_EQ(c.verdict, "PASS") << c.id << " " << c.measured;
+    }
+  }
   // Claim 1 holds by construction of the synthetic data.
   const CheckResult* c1 = find(cs, "claim", "apple tissues");
   ASSERT_NE(c1, nullptr);

@@ -46,6 +46,8 @@ std::string input_key(const std::string& case_file, const std::string& material_
 
 void run_cases(std::vector<CaseRun>& runs, const RunnerOptions& opt) {
   std::vector<size_t> todo;
+  std::vector<std::string> keys(runs.size());
+  std::vector<double> cost(runs.size(), 0.0);  // particles x states: run the largest first
   for (size_t k = 0; k < runs.size(); ++k) {
     CaseRun& r = runs[k];
     const Scene sc = load_scene(opt.root + "/" + r.case_file);  // bad input stops here, with its message
@@ -58,25 +60,22 @@ void run_cases(std::vector<CaseRun>& runs, const RunnerOptions& opt) {
     r.variant = a != b ? sc.name.substr(a + 1, b - a - 1) : sc.name;
     r.resolution = sc.name.substr(b + 1);
     r.folder = opt.runs_dir + "/" + sc.name;
-    const std::string key = input_key(opt.root + "/" + r.case_file, sc.material_file, opt.drycell);
-    const std::string key_file = r.folder + "/input.key";
-    r.reused = fs::exists(key_file) && fs::exists(r.folder + "/sweep.csv") && slurp(key_file) == key;
-    if (!r.reused) todo.push_back(k);
-  }
-  // Largest cases first, so the small ones fill the tail and no core idles.
-  std::vector<double> cost(runs.size(), 0.0);
-  for (size_t k : todo) {
-    const Scene sc = load_scene(opt.root + "/" + runs[k].case_file);
+    keys[k] = input_key(opt.root + "/" + r.case_file, sc.material_file, opt.drycell);
     int cells = 0;
     for (int n : sc.layout.row_counts) cells += n;
     cost[k] = static_cast<double>(cells) * sc.layout.per_side * sc.layout.per_side * sc.states.size();
+    const std::string key_file = r.folder + "/input.key";
+    r.reused = fs::exists(key_file) && fs::exists(r.folder + "/sweep.csv") && slurp(key_file) == keys[k];
+    if (!r.reused) todo.push_back(k);
   }
+  // Largest cases first, so the small ones fill the tail and no core idles.
   std::stable_sort(todo.begin(), todo.end(), [&](size_t a, size_t b) { return cost[a] > cost[b]; });
   std::atomic<size_t> next{0};
   std::mutex io;
   auto worker = [&]() {
     for (size_t q; (q = next++) < todo.size();) {
-      CaseRun& r = runs[todo[q]];
+      const size_t k = todo[q];
+      CaseRun& r = runs[k];
       fs::remove_all(r.folder);
       fs::create_directories(r.folder);
       const std::string cmd = quote(opt.drycell) + " run " + quote(opt.root + "/" + r.case_file) + " --out " +
@@ -86,8 +85,7 @@ void run_cases(std::vector<CaseRun>& runs, const RunnerOptions& opt) {
       if (r.exit_code == 0 || r.exit_code == 1) {
         // 1: a state did not reach equilibrium; the checks judge it. The key is
         // written last, so an interrupted run is never reused.
-        const std::string key = input_key(opt.root + "/" + r.case_file, load_scene(opt.root + "/" + r.case_file).material_file, opt.drycell);
-        std::ofstream(r.folder + "/input.key") << key;
+        std::ofstream(r.folder + "/input.key") << keys[k];
       }
       std::lock_guard<std::mutex> lock(io);
       std::fprintf(stderr, "validate: %-28s exit %d\n", r.name.c_str(), r.exit_code);
