@@ -28,4 +28,15 @@ inline double dWdr_over_r(double r, double h) {
   return norm2d(h) / (h * h) * (-9.0 / 4.0 + 19.0 / 8.0 * R - 5.0 / 8.0 * R * R);
 }
 
+// The same (1/r) dW/dr with the h-dependent factors taken out of the pair
+// loop (no division per pair); valid for r < 2h, the caller tests the range.
+struct GradOverR {
+  double inv_h, c;
+  explicit GradOverR(double h) : inv_h(1.0 / h), c(norm2d(h) / (h * h)) {}
+  double operator()(double r) const {
+    const double R = r * inv_h;
+    return c * (-9.0 / 4.0 + R * (19.0 / 8.0 - 5.0 / 8.0 * R));
+  }
+};
+
 }  // namespace drycell::kernel

@@ -1,5 +1,7 @@
 #include "neighbours.hpp"
 
+#include "kernel.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -137,6 +139,33 @@ void Neighbours::build(const State& s) {
   x_built_ = s.p.x;
   built_h_ = s.h;
   ++builds_;
+  update_sph_pairs(s);
+}
+
+void Neighbours::update_sph_pairs(const State& s) {
+  const int f = fi(Family::FluidFluid);
+  if (!req_.wanted[f]) return;
+  const auto& off = off_[f];
+  const auto& idx = idx_[f];
+  const int n = s.p.size();
+  sph_len_.resize(n);
+  sph_j_.resize(idx.size());
+  sph_F_.resize(idx.size());
+  const double h = s.h, cut2 = 4.0 * h * h;
+  const kernel::GradOverR grad(h);
+#pragma omp parallel for schedule(static) if (n > 2000)
+  for (int i = 0; i < n; ++i) {
+    int w = off[i];
+    for (int q = off[i]; q < off[i + 1]; ++q) {
+      const int j = idx[q];
+      const double r2 = (s.p.x.col(i) - s.p.x.col(j)).squaredNorm();
+      if (r2 >= cut2) continue;
+      sph_j_[w] = j;
+      sph_F_[w] = grad(std::sqrt(r2));
+      ++w;
+    }
+    sph_len_[i] = w - off[i];
+  }
 }
 
 }  // namespace drycell

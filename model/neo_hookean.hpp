@@ -10,14 +10,15 @@ namespace drycell::neo_hookean {
 constexpr double kBeta = 0.5;
 
 inline double alpha(double lambda) {
-  const double l6 = std::pow(lambda, 6);
+  const double l2 = lambda * lambda, l6 = l2 * l2 * l2;  // not std::pow: this runs per element per step
   return std::sqrt((kBeta + std::sqrt(kBeta * kBeta - 4.0 * (kBeta - 1.0) / l6)) / 2.0);
 }
 
 // Tension divided by G Z0 T0 (dimensionless).
 inline double tension(double lambda) {
   const double a = alpha(lambda);
-  return lambda - 1.0 / (a * a * std::pow(lambda, 5));
+  const double l2 = lambda * lambda;
+  return lambda - 1.0 / (a * a * l2 * l2 * lambda);
 }
 
 // Energy of one element of rest length L0 stretched to lambda, divided by

@@ -35,11 +35,15 @@ void Simulation::compute_rates(double dt) {
   p.dmass.setZero();
   update_cell_geometry(s_);
   // Once geometry is settled (h, Z): the 3-D density follows rho = rho*/Z
-  // (eq. A.14 in closed form, decision D3), and the lists are checked.
+  // (eq. A.14 in closed form, decision D3), the lists are checked and the
+  // SPH kernel values of this step are evaluated.
   auto settle = [&] {
     for (const Cell& c : s_.cells)
       for (int i = c.fluid_begin; i < c.fluid_begin + c.fluid_count; ++i) p.rho[i] = p.rho2d[i] / c.Z;
-    if (nb_.needs_rebuild(s_)) nb_.build(s_);
+    if (nb_.needs_rebuild(s_))
+      nb_.build(s_);  // also evaluates the SPH pair kernels
+    else
+      nb_.update_sph_pairs(s_);
   };
   bool settled = false;
   for (const auto& e : effects_) {

@@ -1,6 +1,7 @@
 // SPH pressure force (paper eq. A.10):
 // F_i = -m_i sum_j m_j (P_i/rho_i^2 + P_j/rho_j^2) (1/Z) grad_i W_ij.
-#include "../kernel.hpp"
+#include <vector>
+
 #include "effects.hpp"
 
 namespace drycell::effects {
@@ -14,24 +15,30 @@ class PressureForce final : public Effect {
   }
   void apply(State& s, const Neighbours& nb, double) override {
     auto& p = s.p;
-    const double h = s.h;
     const int n = p.size();
+    // P/rho^2 once per particle, not once per pair.
+    p_over_rho2_.resize(n);
+#pragma omp parallel for schedule(static) if (n > 2000)
+    for (int i = 0; i < n; ++i)
+      p_over_rho2_[i] = p.is_fluid(i) ? p.pressure[i] / (p.rho[i] * p.rho[i]) : 0.0;
 #pragma omp parallel for schedule(static) if (n > 2000)
     for (int i = 0; i < n; ++i) {
-      if (!p.is_fluid(i)) continue;
-      const double Pi_rho2 = p.pressure[i] / (p.rho[i] * p.rho[i]);
+      const int m = nb.sph_count(i);
+      if (m == 0) continue;
+      const int* J = nb.sph_j(i);
+      const double* F = nb.sph_F(i);
+      const double Pi_rho2 = p_over_rho2_[i];
       Eigen::Vector2d acc = Eigen::Vector2d::Zero();
-      for (const int* q = nb.begin(Family::FluidFluid, i); q != nb.end(Family::FluidFluid, i); ++q) {
-        const int j = *q;
-        const Eigen::Vector2d dx = p.x.col(i) - p.x.col(j);
-        const double r = dx.norm();
-        if (r >= 2.0 * h) continue;
-        const double coef = p.mass[j] * (Pi_rho2 + p.pressure[j] / (p.rho[j] * p.rho[j]));
-        acc += coef * kernel::dWdr_over_r(r, h) * dx;
+      for (int k = 0; k < m; ++k) {
+        const int j = J[k];
+        acc += (p.mass[j] * (Pi_rho2 + p_over_rho2_[j]) * F[k]) * (p.x.col(i) - p.x.col(j));
       }
       p.f.col(i) -= p.mass[i] / s.cells[p.cell[i]].Z * acc;
     }
   }
+
+ private:
+  std::vector<double> p_over_rho2_;
 };
 
 }  // namespace
