@@ -314,6 +314,8 @@ SceneResult run_scene(const Scene& sc, const RunOptions& opt) {
     }
     atomic_write(base + "summary.json", state_summary(sc, s, rec, effects, builds));
     sweep += sweep_row(rec, s);
+    // Rewritten after every state: a long sweep shows what it has so far.
+    atomic_write(opt.out_dir + "/sweep.csv", sweep);
     out.all_equilibrium = out.all_equilibrium && rec.result.equilibrium;
     const bool failed = !rec.result.equilibrium;
     out.states.push_back(std::move(rec));
@@ -321,7 +323,6 @@ SceneResult run_scene(const Scene& sc, const RunOptions& opt) {
     x_prev = x;
   }
   out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  atomic_write(opt.out_dir + "/sweep.csv", sweep);
   Json j;
   j.begin_object();
   j.field("case", sc.name).field("case_file", sc.case_file).field("material", sc.material.name);
