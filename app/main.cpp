@@ -1,5 +1,5 @@
 // drycell: run a case file, check it, or list the effects a scene can compose.
-//   drycell run CASE.toml [--out DIR] [--threads N] [--quiet]
+//   drycell run CASE.toml [--out DIR] [--threads N] [--quiet] [--resume]
 //   drycell check CASE.toml
 //   drycell effects
 // Exit codes: 0 success, 1 a state did not reach equilibrium or went unstable,
@@ -18,13 +18,14 @@
 
 namespace {
 
-int cmd_run(const std::string& case_path, std::string out, int threads, bool quiet) {
+int cmd_run(const std::string& case_path, std::string out, int threads, bool quiet, bool resume) {
   using namespace drycell;
   const Scene sc = load_scene(case_path);
   if (threads > 0) omp_set_num_threads(threads);
   if (out.empty()) out = "runs/" + sc.name;
   RunOptions opt;
   opt.out_dir = out;
+  opt.resume = resume;
   const bool tty = !quiet && isatty(fileno(stderr));
   auto last = std::chrono::steady_clock::now();
   if (tty) {
@@ -58,18 +59,19 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::string case_path, out;
   int threads = 0;
-  bool quiet = false;
+  bool quiet = false, resume = false;
   auto* run = app.add_subcommand("run", "run a case file");
   run->add_option("case", case_path, "case file (.toml)")->required();
   run->add_option("--out", out, "output folder (default runs/<case name>)");
   run->add_option("--threads", threads, "OpenMP threads (default: all cores)");
   run->add_flag("--quiet", quiet, "no progress or summary lines");
+  run->add_flag("--resume", resume, "continue from OUT/checkpoint.bin ([run] checkpoint_interval)");
   auto* check = app.add_subcommand("check", "validate a case file and exit");
   check->add_option("case", case_path, "case file (.toml)")->required();
   app.add_subcommand("effects", "list the effects a case file can name");
   CLI11_PARSE(app, argc, argv);
   try {
-    if (*run) return cmd_run(case_path, out, threads, quiet);
+    if (*run) return cmd_run(case_path, out, threads, quiet, resume);
     if (*check) {
       const auto sc = drycell::load_scene(case_path);
       std::printf("%s: ok (%s, %zu states, %zu effects)\n", case_path.c_str(), sc.scene_kind.c_str(),

@@ -152,6 +152,7 @@ Scene load_scene(const std::string& case_path) {
   sc.run.check_interval = r.integer("check_interval", 100);
   sc.run.sample_interval = r.integer("sample_interval", 1000);
   sc.run.snapshot_interval = r.integer("snapshot_interval", 0, 0);
+  sc.run.checkpoint_interval = r.integer("checkpoint_interval", 0, 0);
   if (r.present("relaxation_time")) sc.relaxation_time = r.positive("relaxation_time");
   Section e = r.sub("equilibrium", false);
   sc.run.eq.window = e.positive("window", sc.run.eq.window);

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "atomic_file.hpp"
+#include "checkpoint.hpp"
 #include "json.hpp"
 #include "model/geometry.hpp"
 #include "snapshot.hpp"
@@ -33,11 +34,17 @@ namespace {
 // Collects time-series rows while a state runs.
 class SeriesObserver final : public RunObserver {
  public:
-  SeriesObserver(const RunOptions& opt, double x) : opt_(opt), x_(x) {
+  using CheckpointFn = std::function<void(const Simulation&, const RunProgress&, const std::string& csv)>;
+  SeriesObserver(const RunOptions& opt, double x, const std::string* resumed_csv, CheckpointFn on_checkpoint)
+      : opt_(opt), x_(x), on_checkpoint_(std::move(on_checkpoint)) {
+    rows_ << std::setprecision(9);
+    if (resumed_csv) {
+      rows_ << *resumed_csv;
+      return;
+    }
     rows_ << "step,time_s,dt_s,x_over_x0_target,mean_A_m2,mean_P_m,mean_D_m,mean_R,mean_EL,mean_C,"
              "mean_pressure_Pa,pressure_residual,fluid_mass_kg,kinetic_energy_J,v_rms_m_s,"
              "consistency_interior,consistency_all,eq_distance\n";
-    rows_ << std::setprecision(9);
   }
   void sample(const Simulation& sim, const SystemMetrics& m, const EquilibriumReport& eq, double dt) override {
     const State& s = sim.state();
@@ -59,12 +66,16 @@ class SeriesObserver final : public RunObserver {
   void unstable(const State& good, const Diagnostic& d) override {
     last_good_ = snapshot_extxyz(good, "last good state before: " + d.message);
   }
+  void checkpoint(const Simulation& sim, const RunProgress& pg) override {
+    if (on_checkpoint_) on_checkpoint_(sim, pg, rows_.str());
+  }
   std::string csv() const { return rows_.str(); }
   const std::string& last_good() const { return last_good_; }
 
  private:
   const RunOptions& opt_;
   double x_;
+  CheckpointFn on_checkpoint_;
   std::ostringstream rows_;
   std::string last_good_;
 };
@@ -263,6 +274,32 @@ void tissue_ratios(StateRecord& rec, const SystemMetrics& fresh) {
   rec.pore_area_norm = m.pores.empty() ? NAN : a / m.pores.size();
 }
 
+StateBrief brief_of(const StateRecord& r) {
+  StateBrief b;
+  b.x_nominal = r.result.x_nominal, b.x_measured = r.all.x_measured, b.A = r.all.A, b.P = r.all.P;
+  b.steps = r.result.steps, b.sim_time = r.result.sim_time, b.wall_time = r.result.wall_time;
+  b.equilibrium = r.result.equilibrium, b.unstable = r.result.diag.unstable;
+  b.stop_reason = r.result.stop_reason, b.folder = r.folder, b.diagnostic = r.result.diag.message;
+  return b;
+}
+
+StateRecord record_of(const StateBrief& b) {
+  StateRecord r;
+  r.result.x_nominal = b.x_nominal, r.all.x_measured = b.x_measured, r.all.A = b.A, r.all.P = b.P;
+  r.result.steps = b.steps, r.result.sim_time = b.sim_time, r.result.wall_time = b.wall_time;
+  r.result.equilibrium = b.equilibrium, r.result.diag.unstable = b.unstable;
+  r.result.stop_reason = b.stop_reason, r.folder = b.folder, r.result.diag.message = b.diagnostic;
+  return r;
+}
+
+// The fresh reference measured again from the saved fresh equilibrium: the
+// same numbers the uninterrupted sweep measured at the end of that state.
+SystemMetrics measure_fresh(const State& fresh_state, const std::vector<std::string>& effects) {
+  Simulation sim(fresh_state, effects);
+  update_cell_geometry(sim.state());
+  return measure(sim.state(), sim.neighbours(), true);
+}
+
 }  // namespace
 
 SceneResult run_scene(const Scene& sc, const RunOptions& opt) {
@@ -274,22 +311,60 @@ SceneResult run_scene(const Scene& sc, const RunOptions& opt) {
 
   SceneResult out;
   SystemMetrics fresh;
+  State fresh_state;  // kept for checkpoints
+  bool have_fresh = false;
   std::string sweep = sweep_header();
   double x_prev = 1.0;
-  for (size_t k = 0; k < sc.states.size(); ++k) {
+  size_t k0 = 0;
+  std::vector<StateBrief> done;
+  const std::string ck_path = opt.out_dir + "/checkpoint.bin";
+  const std::string digest = sc.run.checkpoint_interval > 0 || opt.resume ? scene_digest(sc) : "";
+  SweepCheckpoint resumed;
+  int checkpoints_written = 0;
+  if (opt.resume) {
+    if (!fs::exists(ck_path)) throw std::runtime_error(ck_path + ": no checkpoint to resume from");
+    resumed = read_checkpoint(ck_path, sc, s);
+    k0 = static_cast<size_t>(resumed.state_index);
+    x_prev = resumed.x_prev;
+    sweep = resumed.sweep_csv;
+    done = resumed.done;
+    for (const auto& b : done) {
+      out.states.push_back(record_of(b));
+      out.all_equilibrium = out.all_equilibrium && b.equilibrium;
+    }
+    if (resumed.have_fresh) {
+      fresh_state = resumed.fresh;
+      have_fresh = true;
+      fresh = measure_fresh(fresh_state, sc.effects_fresh);
+    }
+    s = std::move(resumed.state);
+  }
+  for (size_t k = k0; k < sc.states.size(); ++k) {
     const double x = sc.states[k];
     const auto& effects = x >= 1.0 ? sc.effects_fresh : sc.effects_dried;
     Simulation sim(std::move(s), effects);
-    SeriesObserver obs(opt, x);
+    const bool resuming = opt.resume && k == k0;
+    auto write_ck = [&](const Simulation& at, const RunProgress& pg, const std::string& csv) {
+      SweepCheckpoint ck;
+      ck.case_name = sc.name, ck.case_digest = digest, ck.revision = git_revision();
+      ck.state_index = static_cast<int>(k), ck.x_prev = x_prev, ck.sweep_csv = sweep, ck.done = done;
+      ck.have_fresh = have_fresh;
+      if (have_fresh) ck.fresh = fresh_state;
+      ck.state = at.state(), ck.progress = pg, ck.series_csv = csv;
+      write_checkpoint(ck_path, ck);
+      if (opt.stop_after_checkpoints > 0 && ++checkpoints_written == opt.stop_after_checkpoints) throw SweepInterrupted();
+    };
+    SeriesObserver obs(opt, x, resuming ? &resumed.series_csv : nullptr, write_ck);
     DryingControl dry = sc.drying;
     if (x >= 1.0) dry.ramp_time = 0;  // the fresh state starts from the set-up
     StateRecord rec;
-    rec.result = run_state(sim, x_prev, x, dry, sc.run, &obs);
+    rec.result = run_state(sim, x_prev, x, dry, sc.run, &obs, resuming ? &resumed.progress : nullptr);
     const long builds = sim.neighbours().builds();
     s = std::move(sim.state());
     if (k == 0) {
       fresh = rec.result.final;
       record_fresh_reference(s);
+      if (sc.run.checkpoint_interval > 0) fresh_state = s, have_fresh = true;
     }
     rec.all = normalise(rec.result.final, fresh, s, false);
     rec.interior = normalise(rec.result.final, fresh, s, true);
@@ -318,11 +393,14 @@ SceneResult run_scene(const Scene& sc, const RunOptions& opt) {
     atomic_write(opt.out_dir + "/sweep.csv", sweep);
     out.all_equilibrium = out.all_equilibrium && rec.result.equilibrium;
     const bool failed = !rec.result.equilibrium;
+    done.push_back(brief_of(rec));
     out.states.push_back(std::move(rec));
     if (failed && (sc.stop_on_failure || k == 0)) break;  // no fresh reference, no dried states
     x_prev = x;
   }
   out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // The sweep is over: nothing is left to resume.
+  fs::remove(ck_path);
   Json j;
   j.begin_object();
   j.field("case", sc.name).field("case_file", sc.case_file).field("material", sc.material.name);

@@ -6,7 +6,9 @@
 //   OUT/state_<X>/timeseries.csv measurements during the run
 //   OUT/state_<X>/cells.csv      final per-cell measurements
 //   OUT/state_<X>/final.xyz|vtk  final particles (OVITO | ParaView)
+//   OUT/checkpoint.bin           while a sweep runs, if [run] checkpoint_interval > 0
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -18,6 +20,10 @@ namespace drycell {
 
 struct RunOptions {
   std::string out_dir;
+  bool resume = false;  // continue from OUT/checkpoint.bin (io/checkpoint.hpp)
+  // Tests: stop the sweep (throw SweepInterrupted) right after writing this
+  // many checkpoints, as a kill at any moment before the next one would.
+  int stop_after_checkpoints = 0;
   // Called often with (state X/X0, step, simulated time, distance to equilibrium).
   std::function<void(double, long, double, double)> progress;
 };
@@ -34,6 +40,10 @@ struct SceneResult {
   std::vector<StateRecord> states;
   bool all_equilibrium = true;
   double wall_time = 0;
+};
+
+struct SweepInterrupted : std::runtime_error {
+  SweepInterrupted() : std::runtime_error("sweep interrupted after a checkpoint") {}
 };
 
 SceneResult run_scene(const Scene& sc, const RunOptions& opt);

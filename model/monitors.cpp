@@ -3,8 +3,40 @@
 #include <cmath>
 #include <Eigen/Geometry>
 #include <sstream>
+#include <stdexcept>
 
 namespace drycell {
+
+std::vector<double> EquilibriumDetector::save() const {
+  std::vector<double> v = {double(have_start_), double(have_prev_), double(allowed_), t_prev_, M_prev_, sumM_,
+                           double(nsum_), double(passed_), last_.pressure, last_.mass, last_.area, last_.speed,
+                           last_.fluid_drift, last_.distance};
+  auto put = [&](const std::vector<double>& a) { v.push_back(double(a.size())), v.insert(v.end(), a.begin(), a.end()); };
+  put(A_prev_), put(P_prev_), put(sumA_), put(sumP_);
+  put(std::vector<double>(x_prev_.data(), x_prev_.data() + x_prev_.size()));
+  return v;
+}
+
+void EquilibriumDetector::load(const std::vector<double>& v) {
+  size_t k = 0;
+  auto next = [&] {
+    if (k >= v.size()) throw std::runtime_error("equilibrium detector: truncated checkpoint data");
+    return v[k++];
+  };
+  have_start_ = next() != 0, have_prev_ = next() != 0, allowed_ = next() != 0;
+  t_prev_ = next(), M_prev_ = next(), sumM_ = next();
+  nsum_ = static_cast<int>(next()), passed_ = static_cast<int>(next());
+  last_.pressure = next(), last_.mass = next(), last_.area = next(), last_.speed = next();
+  last_.fluid_drift = next(), last_.distance = next();
+  auto get = [&](std::vector<double>& a) {
+    a.resize(static_cast<size_t>(next()));
+    for (double& x : a) x = next();
+  };
+  get(A_prev_), get(P_prev_), get(sumA_), get(sumP_);
+  std::vector<double> x;
+  get(x);
+  x_prev_ = Eigen::Map<const Eigen::Matrix2Xd>(x.data(), 2, static_cast<Eigen::Index>(x.size() / 2));
+}
 
 bool EquilibriumDetector::sample(double t, const State& s, const SystemMetrics& m, EquilibriumReport& out) {
   const size_t nc = m.cells.size();

@@ -33,6 +33,9 @@ class EquilibriumDetector {
   bool reached() const { return passed_ >= c_.windows; }
   const EquilibriumReport& last() const { return last_; }
   void allow(bool yes) { allowed_ = yes; if (!yes) passed_ = 0; }
+  // Everything the detector has accumulated, as numbers, for checkpoints.
+  std::vector<double> save() const;
+  void load(const std::vector<double>& v);
 
  private:
   EquilibriumCriteria c_;

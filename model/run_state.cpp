@@ -6,32 +6,48 @@
 namespace drycell {
 
 StateResult run_state(Simulation& sim, double x_from, double x_to, const DryingControl& dry,
-                      const RunControl& rc, RunObserver* obs) {
+                      const RunControl& rc, RunObserver* obs, const RunProgress* resume) {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   State& s = sim.state();
   StateResult res;
   res.x_nominal = x_to;
-  const double start = s.time;
-  const long step0 = s.step;
   EquilibriumDetector eq(rc.eq, sim.has("osmotic_mass_transfer"));
-  double M_start = 0;
-  for (int i = 0; i < s.p.size(); ++i)
-    if (s.p.is_fluid(i)) M_start += s.p.mass[i];
-  const double moved_start = s.mass_transferred;
+  RunProgress pg;
+  if (resume) {
+    pg = *resume;
+    eq.load(pg.detector);
+  } else {
+    pg.start = s.time;
+    pg.step0 = s.step;
+    for (int i = 0; i < s.p.size(); ++i)
+      if (s.p.is_fluid(i)) pg.M_start += s.p.mass[i];
+    pg.moved_start = s.mass_transferred;
+    pg.dt = rc.dt > 0 ? rc.dt : rc.dt_factor * sim.stable_dt();
+    pg.dt_first = pg.dt_min = pg.dt_max = pg.dt;
+  }
+  const double start = pg.start;
+  const long step0 = pg.step0;
+  double& dt = pg.dt;
   EquilibriumReport rep;
-  double dt = rc.dt > 0 ? rc.dt : rc.dt_factor * sim.stable_dt();
-  const double dt_first = dt;
-  res.dt_min = res.dt_max = dt;
   State last_good = s;  // copied at every passing check (same sizes: no reallocation)
+  bool just_resumed = resume != nullptr;
   for (;;) {
+    const long n0 = s.step - step0;
+    if (obs && rc.checkpoint_interval > 0 && n0 > 0 && n0 % rc.checkpoint_interval == 0 && !just_resumed) {
+      pg.detector = eq.save();
+      RunProgress now = pg;
+      now.wall_before += std::chrono::duration<double>(clock::now() - t0).count();
+      obs->checkpoint(sim, now);
+    }
+    just_resumed = false;
     const double tin = s.time - start;
     apply_dryness(s, dry, x_from, x_to, tin);
     eq.allow(tin >= dry.ramp_time);
     const long n = s.step - step0;
     if (n % rc.check_interval == 0) {
       Diagnostic d = check_stability(s, rc.stab);
-      if (!d.unstable && rc.dt <= 0 && dt < 1e-3 * dt_first) {
+      if (!d.unstable && rc.dt <= 0 && dt < 1e-3 * pg.dt_first) {
         d.unstable = true;
         d.check = "dt_collapse";
         d.step = s.step;
@@ -57,21 +73,23 @@ StateResult run_state(Simulation& sim, double x_from, double x_to, const DryingC
       if (tin >= rc.max_time) { res.stop_reason = "max_time"; break; }
       if (rc.dt <= 0) {
         dt = rc.dt_factor * sim.stable_dt();
-        res.dt_min = std::min(res.dt_min, dt);
-        res.dt_max = std::max(res.dt_max, dt);
+        pg.dt_min = std::min(pg.dt_min, dt);
+        pg.dt_max = std::max(pg.dt_max, dt);
       }
     }
     if (rc.snapshot_interval > 0 && n > 0 && n % rc.snapshot_interval == 0 && obs) obs->snapshot(sim);
     sim.step(dt);
   }
+  res.dt_min = pg.dt_min;
+  res.dt_max = pg.dt_max;
   update_cell_geometry(s);
   res.final = measure(s, sim.neighbours(), true);
   res.eq = eq.last();
-  res.mass_balance = (res.final.fluid_mass - M_start - (s.mass_transferred - moved_start)) / res.final.fluid_mass;
+  res.mass_balance = (res.final.fluid_mass - pg.M_start - (s.mass_transferred - pg.moved_start)) / res.final.fluid_mass;
   res.steps = s.step - step0;
   res.sim_time = s.time - start;
   res.dt_limit = sim.stable_dt(&res.dt_limiter);
-  res.wall_time = std::chrono::duration<double>(clock::now() - t0).count();
+  res.wall_time = pg.wall_before + std::chrono::duration<double>(clock::now() - t0).count();
   return res;
 }
 

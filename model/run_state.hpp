@@ -2,6 +2,7 @@
 // Runs one dryness state to equilibrium (or a stop), calling an observer for
 // samples and snapshots. Nothing here prints or writes files.
 #include <string>
+#include <vector>
 
 #include "drying.hpp"
 #include "measure.hpp"
@@ -18,6 +19,7 @@ struct RunControl {
   long check_interval = 100;  // steps between stability and equilibrium checks
   long sample_interval = 1000;    // steps between time-series rows
   long snapshot_interval = 0;     // steps between snapshots (0: final only)
+  long checkpoint_interval = 0;   // steps between checkpoints (0: none)
   EquilibriumCriteria eq;
   StabilityLimits stab;
 };
@@ -38,6 +40,19 @@ struct StateResult {
   double mass_balance = 0;  // (M_end - M_start - transferred) / M_end: round-off only if no mass is lost
 };
 
+// What run_state carries from step to step besides the State itself: with
+// the State it is a checkpoint, and a run resumed from it continues exactly
+// as the uninterrupted run would have.
+struct RunProgress {
+  double start = 0;        // simulated time at the start of this state
+  long step0 = 0;          // step count at the start of this state
+  double M_start = 0;      // fluid mass at the start (mass balance)
+  double moved_start = 0;  // State::mass_transferred at the start
+  double dt = 0, dt_first = 0, dt_min = 0, dt_max = 0;
+  double wall_before = 0;  // wall-clock seconds spent on this state before the last resume
+  std::vector<double> detector;  // EquilibriumDetector::save()
+};
+
 class RunObserver {
  public:
   virtual ~RunObserver() = default;
@@ -46,9 +61,12 @@ class RunObserver {
   virtual void progress(const Simulation&, double /*distance*/) {}
   // The state at the last check that passed, when a guard fires.
   virtual void unstable(const State& /*last_good*/, const Diagnostic&) {}
+  // Every RunControl::checkpoint_interval steps, at the top of a step.
+  virtual void checkpoint(const Simulation&, const RunProgress&) {}
 };
 
+// `resume`: continue from a checkpoint of this state (sim holds its State).
 StateResult run_state(Simulation& sim, double x_from, double x_to, const DryingControl& dry,
-                      const RunControl& rc, RunObserver* obs);
+                      const RunControl& rc, RunObserver* obs, const RunProgress* resume = nullptr);
 
 }  // namespace drycell

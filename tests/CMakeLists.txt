@@ -16,6 +16,7 @@ add_executable(drycell_tests
   test_tissue.cpp
   test_calibration.cpp
   test_checks.cpp
+  test_checkpoint.cpp
 )
 target_link_libraries(drycell_tests PRIVATE drycell_validation GTest::gtest_main)
 target_compile_definitions(drycell_tests PRIVATE

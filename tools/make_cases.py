@@ -60,8 +60,12 @@ def effects_block(effects):
     return f"[effects]\nlist = [{items}]\n"
 
 
-def run_block(r, relaxation=None):
+def run_block(r, relaxation=None, checkpoint=None):
     extra = f"relaxation_time = {relaxation}\n" if relaxation else ""
+    if checkpoint:
+        extra += ("# A long sweep: OUT/checkpoint.bin every so many steps; continue an\n"
+                  "# interrupted run with `drycell run CASE --out OUT --resume`.\n"
+                  f"checkpoint_interval = {checkpoint}\n")
     return f"""[run]
 dt = {r['dt']}
 max_steps = {r['max_steps']}
@@ -145,7 +149,7 @@ turgor_exponent = 1.0
 ramp_time = 2e-5
 on_failure = "stop"
 
-{run_block(r, RELAXATION_TIME)}
+{run_block(r, RELAXATION_TIME, 50000 if res == 'paper' else None)}
 {effects_block(TISSUE_EFFECTS)}""")
 
 

@@ -1,0 +1,129 @@
+// Checkpoint and restart (issue 6): a sweep stopped after a checkpoint and
+// resumed with RunOptions::resume gives the same results, bit for bit, as the
+// sweep run without a stop: the same sweep table (wall times aside), time
+// series and final particles, whether the stop fell in the fresh state or in
+// a dried one (which needs the fresh reference restored).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "helpers.hpp"
+#include "io/case_runner.hpp"
+
+namespace drycell {
+namespace {
+namespace fs = std::filesystem;
+
+std::string read(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::ostringstream o;
+  o << f.rdbuf();
+  return o.str();
+}
+
+// The sweep table without its wall-time column (the only thing that differs).
+std::string sweep_without_wall_time(const fs::path& p) {
+  std::istringstream in(read(p));
+  std::string line, out;
+  int col = -1;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) f.push_back(c);
+    if (col < 0)
+      for (size_t k = 0; k < f.size(); ++k)
+        if (f[k] == "wall_time_s") col = static_cast<int>(k);
+    for (size_t k = 0; k < f.size(); ++k)
+      if (static_cast<int>(k) != col) out += f[k] + ",";
+    out += "\n";
+  }
+  return out;
+}
+
+// A single coarse apple cell, fresh then X/X0 = 0.6, with criteria loose
+// enough that both states end within a few thousand steps.
+Scene small_sweep() {
+  Scene sc = load_scene(test::source_path("cases/single_cell/apple_x06_coarse.toml"));
+  sc.states = {1.0, 0.6};
+  sc.stop_on_failure = false;
+  sc.run.eq.window = 2e-6;
+  sc.run.eq.windows = 1;
+  sc.run.eq.pressure_tol = 1.0;
+  sc.run.eq.mass_tol = 1.0;
+  sc.run.eq.area_tol = 1.0;
+  sc.run.eq.speed_tol = 100.0;
+  sc.run.max_steps = 3000;
+  sc.run.checkpoint_interval = 700;
+  sc.run.sample_interval = 100;
+  return sc;
+}
+
+class Checkpoint : public ::testing::TestWithParam<int> {};
+
+TEST_P(Checkpoint, ResumedEqualsUninterrupted) {
+  const Scene sc = small_sweep();
+  const fs::path root = fs::temp_directory_path() / ("drycell_ckpt_" + std::to_string(GetParam()));
+  fs::remove_all(root);
+  RunOptions whole;
+  whole.out_dir = (root / "whole").string();
+  const SceneResult a = run_scene(sc, whole);
+  ASSERT_EQ(a.states.size(), 2u);
+  EXPECT_FALSE(fs::exists(root / "whole" / "checkpoint.bin")) << "a finished sweep leaves no checkpoint";
+
+  RunOptions cut;
+  cut.out_dir = (root / "cut").string();
+  cut.stop_after_checkpoints = GetParam();
+  EXPECT_THROW(run_scene(sc, cut), SweepInterrupted);
+  ASSERT_TRUE(fs::exists(root / "cut" / "checkpoint.bin"));
+  cut.stop_after_checkpoints = 0;
+  cut.resume = true;
+  const SceneResult b = run_scene(sc, cut);
+  ASSERT_EQ(b.states.size(), 2u);
+
+  // Where the stop fell: the state count finished before it.
+  const long steps_fresh = a.states[0].result.steps;
+  RecordProperty("stop_after_steps", std::to_string(GetParam() * sc.run.checkpoint_interval));
+  RecordProperty("fresh_state_steps", std::to_string(steps_fresh));
+  EXPECT_EQ(sweep_without_wall_time(root / "whole" / "sweep.csv"), sweep_without_wall_time(root / "cut" / "sweep.csv"));
+  for (const char* st : {"state_1.00", "state_0.60"}) {
+    for (const char* f : {"timeseries.csv", "final.xyz", "cells.csv"})
+      EXPECT_EQ(read(root / "whole" / st / f), read(root / "cut" / st / f)) << st << "/" << f;
+  }
+  fs::remove_all(root);
+}
+
+// Stop 1: inside the fresh state. Stop 4 (2800 steps): inside the dried state
+// when the fresh one ends sooner (asserted, so the case really covers it).
+INSTANTIATE_TEST_SUITE_P(StopPoints, Checkpoint, ::testing::Values(1, 4));
+
+TEST(Checkpoint, StopPointsCoverBothStates) {
+  RunOptions o;
+  const fs::path root = fs::temp_directory_path() / "drycell_ckpt_probe";
+  fs::remove_all(root);
+  o.out_dir = root.string();
+  const SceneResult r = run_scene(small_sweep(), o);
+  ASSERT_EQ(r.states.size(), 2u);
+  EXPECT_GT(r.states[0].result.steps, 700) << "checkpoint 1 must fall inside the fresh state";
+  EXPECT_LT(r.states[0].result.steps, 4 * 700) << "checkpoint 4 must fall inside the dried state";
+  fs::remove_all(root);
+}
+
+TEST(Checkpoint, ResumeWithoutCheckpointIsAnError) {
+  RunOptions o;
+  const fs::path root = fs::temp_directory_path() / "drycell_ckpt_none";
+  fs::remove_all(root);
+  o.out_dir = root.string();
+  o.resume = true;
+  try {
+    run_scene(small_sweep(), o);
+    FAIL() << "resume without a checkpoint must throw";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("checkpoint.bin: no checkpoint to resume from"), std::string::npos) << e.what();
+  }
+  fs::remove_all(root);
+}
+
+}  // namespace
+}  // namespace drycell
