@@ -84,6 +84,19 @@ double Simulation::stable_dt(std::string* limiter) const {
       if (limiter) *limiter = std::string(e->name());
     }
   }
+  // Force criterion (Monaghan 1992): dt < 0.25 sqrt(h / |a|max), from the
+  // forces of the last step. It catches what no single effect's own limit
+  // sees: a large net force from several effects together.
+  double a2 = 0;
+  const auto& p = s_.p;
+  for (int i = 0; i < p.size(); ++i) a2 = std::max(a2, p.f.col(i).squaredNorm() / (p.mass[i] * p.mass[i]));
+  if (a2 > 0 && s_.h > 0) {
+    const double d = 0.25 * std::sqrt(s_.h / std::sqrt(a2));
+    if (d < best) {
+      best = d;
+      if (limiter) *limiter = "force";
+    }
+  }
   return best;
 }
 

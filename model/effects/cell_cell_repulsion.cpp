@@ -1,5 +1,7 @@
 // Cell-cell LJ repulsion between wall particles of different cells (paper
 // eq. A.22): cells never interpenetrate. r0 is the pectin gap T_p (decision D8).
+#include <limits>
+
 #include "lj_contact.hpp"
 
 namespace drycell::effects {
@@ -13,6 +15,12 @@ class CellCellRepulsion final : public Effect {
   void apply(State& s, const Neighbours& nb, double) override { lj_gather(s, nb, Family::CellCell, band(s)); }
   std::optional<double> energy(const State& s, const Neighbours& nb) const override {
     return lj_energy(s, nb, Family::CellCell, band(s));
+  }
+  double dt_limit(const State& s) const override {
+    double m = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < s.p.size(); ++i)
+      if (!s.p.is_fluid(i)) m = std::min(m, s.p.mass[i]);
+    return lj_dt_limit(s.c.f0_rc, s.c.r0_cc, m);
   }
 };
 

@@ -5,6 +5,8 @@
 // the opposite sum on k, which makes the net force zero (decision D7).
 #include <cmath>
 
+#include <limits>
+
 #include "effects.hpp"
 
 namespace drycell::effects {
@@ -52,6 +54,17 @@ class WallBending final : public Effect {
         E += -2.0 * s.c.k_b * std::log(std::cos(0.5 * dth));
       }
     return E;
+  }
+  // A joint displaced by dx turns by ~2 dx/L, against dM/dtheta = k_b/2 at
+  // small angles: an effective spring 2 k_b / L^2 on the wall particle mass.
+  double dt_limit(const State& s) const override {
+    double lim = std::numeric_limits<double>::infinity();
+    for (const Cell& c : s.cells)
+      for (int e = 0; e < c.wall_count; ++e) {
+        const double L = (s.p.x.col(c.wall(e + 1)) - s.p.x.col(c.wall(e))).norm();
+        lim = std::min(lim, std::sqrt(s.p.mass[c.wall(e)] * L * L / (2.0 * s.c.k_b)));
+      }
+    return lim;
   }
 };
 

@@ -1,5 +1,7 @@
 // Wall-wall LJ repulsion between non-bonded particles of one cell (ring gap
 // >= 2): stops a wrinkling wall from passing through itself.
+#include <limits>
+
 #include "lj_contact.hpp"
 
 namespace drycell::effects {
@@ -13,6 +15,12 @@ class WallWallRepulsion final : public Effect {
   void apply(State& s, const Neighbours& nb, double) override { lj_gather(s, nb, Family::WallWall, band(s)); }
   std::optional<double> energy(const State& s, const Neighbours& nb) const override {
     return lj_energy(s, nb, Family::WallWall, band(s));
+  }
+  double dt_limit(const State& s) const override {
+    double m = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < s.p.size(); ++i)
+      if (!s.p.is_fluid(i)) m = std::min(m, s.p.mass[i]);
+    return lj_dt_limit(s.c.f0_rw, s.c.r0_ww, m);
   }
 };
 
