@@ -34,6 +34,10 @@ class Effect {
   }
   // Largest stable time step this effect allows now (s).
   virtual double dt_limit(const State& /*s*/) const { return std::numeric_limits<double>::infinity(); }
+  // True when dt_limit() is 1/omega of a spring on wall particles. Springs
+  // that act on the same particle add their stiffness, so the integrator
+  // combines these limits as omega^2 = sum omega_e^2, not as a minimum.
+  virtual bool wall_spring() const { return false; }
 };
 
 }  // namespace drycell

@@ -17,6 +17,7 @@ add_executable(drycell_tests
   test_calibration.cpp
   test_checks.cpp
   test_checkpoint.cpp
+  test_hard_cases.cpp
 )
 target_link_libraries(drycell_tests PRIVATE drycell_validation GTest::gtest_main)
 target_compile_definitions(drycell_tests PRIVATE

@@ -16,6 +16,7 @@ class CellCellRepulsion final : public Effect {
   std::optional<double> energy(const State& s, const Neighbours& nb) const override {
     return lj_energy(s, nb, Family::CellCell, band(s));
   }
+  bool wall_spring() const override { return true; }
   double dt_limit(const State& s) const override {
     double m = std::numeric_limits<double>::infinity();
     for (int i = 0; i < s.p.size(); ++i)

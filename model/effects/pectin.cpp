@@ -29,6 +29,7 @@ class Pectin final : public Effect {
       E += 0.5 * s.c.k_pectin * std::pow((s.p.x.col(b.k) - s.p.x.col(b.m)).norm() - b.rest, 2);
     return E;
   }
+  bool wall_spring() const override { return true; }
   double dt_limit(const State& s) const override {
     double lim = std::numeric_limits<double>::infinity();
     for (const PectinBond& b : s.pectin) {

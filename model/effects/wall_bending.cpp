@@ -57,6 +57,7 @@ class WallBending final : public Effect {
   }
   // A joint displaced by dx turns by ~2 dx/L, against dM/dtheta = k_b/2 at
   // small angles: an effective spring 2 k_b / L^2 on the wall particle mass.
+  bool wall_spring() const override { return true; }
   double dt_limit(const State& s) const override {
     double lim = std::numeric_limits<double>::infinity();
     for (const Cell& c : s.cells)

@@ -43,10 +43,11 @@ class WallContraction final : public Effect {
     }
     return E;
   }
+  bool wall_spring() const override { return true; }
   double dt_limit(const State& s) const override {
     double lim = std::numeric_limits<double>::infinity();
     for (const Cell& c : s.cells) {
-      if (c.x_over_x0 >= 1.0 || c.L_turgid.empty()) continue;
+      if (c.L_turgid.empty()) continue;  // listed in a dried scene: stiff from the first ramp step
       for (int e = 0; e < c.wall_count; ++e)
         lim = std::min(lim, 1.0 / std::sqrt(s.c.k_wc / s.p.mass[c.wall(e)]));
     }

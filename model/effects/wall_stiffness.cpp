@@ -37,6 +37,7 @@ class WallStiffness final : public Effect {
     return E;
   }
   // Ring of springs: omega_max = 2 sqrt(k_eff/m); leapfrog needs dt < 2/omega.
+  bool wall_spring() const override { return true; }
   double dt_limit(const State& s) const override {
     double lim = std::numeric_limits<double>::infinity();
     for (const Cell& c : s.cells)

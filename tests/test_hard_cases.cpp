@@ -1,0 +1,79 @@
+// Hard cases stay numerically stable (issue 6): very dry states (X/X0 = 0.1),
+// grape (the stiffer wall contraction), 20 % porosity, and the adaptive time
+// step at 0.9 of the smallest stability limit. Each must finish without the
+// stability guard firing (docs/stability.md lists what it watches). The fault
+// injection tests (a NaN, a particle pushed through a wall) are in
+// test_stability_guard.cpp.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "helpers.hpp"
+#include "io/case_runner.hpp"
+#include "model/run_state.hpp"
+
+namespace drycell {
+namespace {
+namespace fs = std::filesystem;
+using test::source_path;
+
+// A grape cell (6 a side) dried from the fresh equilibrium to 0.3 and on to
+// 0.1, dt at 0.9 of the limit: every state reaches equilibrium, stably.
+TEST(HardCases, GrapeCellDriedToATenth) {
+  Scene sc = load_scene(source_path("cases/single_cell/grape_x03_coarse.toml"));
+  sc.states = {1.0, 0.3, 0.1};
+  sc.run.dt = 0;  // adaptive
+  sc.run.dt_factor = 0.9;
+  const fs::path dir = fs::temp_directory_path() / "drycell_hard_cell";
+  fs::remove_all(dir);
+  RunOptions opt;
+  opt.out_dir = dir.string();
+  const SceneResult res = run_scene(sc, opt);
+  ASSERT_EQ(res.states.size(), 3u);
+  double A_prev = 1.01;
+  for (const auto& st : res.states) {
+    EXPECT_FALSE(st.result.diag.unstable) << st.result.diag.message;
+    EXPECT_TRUE(st.result.equilibrium) << "X/X0 " << st.result.x_nominal << ": " << st.result.stop_reason;
+    EXPECT_LT(st.all.A, A_prev) << "A/A0 must fall as the cell dries";
+    A_prev = st.all.A;
+    RecordProperty("A_over_A0_at_" + std::to_string(st.result.x_nominal).substr(0, 4), test::sci(st.all.A));
+  }
+  fs::remove_all(dir);
+}
+
+// The grape 20 % porous tissue (39 slots, 7 pores, 6 a side), dt at 0.9 of
+// the limit, driven hard: a short fresh inflation (not to equilibrium), then
+// one 2e-5 s ramp straight down to X/X0 = 0.1 (the wall contraction and the
+// wall mass loss arrive at once) and 3e-5 s of relaxation. The guard checks
+// every 100 steps; it must never fire.
+TEST(HardCases, GrapePorousTissueDrivenToATenth) {
+  Scene sc = load_scene(source_path("cases/tissue/grape_porous20_quick.toml"));
+  RunControl rc = sc.run;
+  rc.dt = 0;
+  rc.dt_factor = 0.9;
+  State s = test::state_for_scene(sc);
+  auto run = [&](State st, double from, double to, double time, const std::vector<std::string>& effects) {
+    Simulation sim(std::move(st), effects);
+    RunControl r = rc;
+    r.max_time = time;
+    DryingControl dry = sc.drying;
+    if (to >= 1.0) dry.ramp_time = 0;
+    const StateResult res = run_state(sim, from, to, dry, r, nullptr);
+    EXPECT_FALSE(res.diag.unstable) << "X/X0 " << to << ": " << res.diag.message;
+    EXPECT_NE(res.stop_reason, "unstable");
+    RecordProperty("steps_to_" + std::to_string(to).substr(0, 4), std::to_string(res.steps));
+    return std::pair<State, StateResult>(std::move(sim.state()), res);
+  };
+  auto [fresh, r1] = run(std::move(s), 1.0, 1.0, 5e-5, sc.effects_fresh);
+  record_fresh_reference(fresh);
+  auto [dry1, r01] = run(std::move(fresh), 1.0, 0.1, 5e-5, sc.effects_dried);
+  // It did dry: the mean cell area fell well below the fresh one.
+  double A1 = 0, A01 = 0;
+  for (const auto& c : r1.final.cells) A1 += c.shape.A;
+  for (const auto& c : r01.final.cells) A01 += c.shape.A;
+  EXPECT_LT(A01 / A1, 0.8);
+  RecordProperty("A_ratio_0.1_over_fresh_run", test::sci(A01 / A1));
+}
+
+}  // namespace
+}  // namespace drycell
