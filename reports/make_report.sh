@@ -73,6 +73,11 @@ else skip "tissue pictures" "pictures.csv missing"; fi
 ac="$data/accuracy_cost.csv"
 if [ "$(rows "error_A~[1-9]" "$ac" wall_time_s,error_A)" -gt 0 ]; then fig accuracy.gp fig_accuracy_cost ""
 else skip fig_accuracy_cost "accuracy_cost.csv missing or without non-zero error_A"; fi
+if [ "$(rows "ladder=resolution;reference!=1;error_A~[1-9]" "$ac" resolution,error_A)" -gt 0 ]; then fig convergence.gp fig_accuracy_convergence ""
+else skip fig_accuracy_convergence "accuracy_cost.csv missing or without resolution-ladder errors"; fi
+smap="$data/stability_map.csv"
+if [ "$(rows "" "$smap" lowest_reached)" -gt 0 ]; then fig stability.gp fig_stability_map ""
+else skip fig_stability_map "stability_map.csv missing or without tissue sweeps"; fi
 
 # ---- text pages -------------------------------------------------------------------------
 ck="$data/checks.csv"; rn="$data/runs.csv"

@@ -10,6 +10,10 @@
 #include <thread>
 #include <toml++/toml.h>
 
+#include <fstream>
+#include <iterator>
+
+#include "bench/accuracy_study.hpp"
 #include "checks.hpp"
 #include "io/scene.hpp"
 #include "report_data.hpp"
@@ -65,6 +69,20 @@ int main(int argc, char** argv) {
     ro.jobs = jobs;
     if (!fs::exists(ro.drycell)) throw drycell::CaseError{ro.drycell, "--build", "drycell program not found"};
     run_cases(runs, ro);
+    // The accuracy-cost study the profile names (bench/accuracy/*.toml); its
+    // runs live in runs/accuracy/<study>, shared with drycell-accuracy.
+    std::string accuracy_md;
+    const std::string data_dir = root + "/reports/out/" + name + "/data";
+    if (auto st = t["accuracy"]["study"].value<std::string>()) {
+      const auto spec = drycell::accuracy::load_study(root + "/" + *st);
+      drycell::accuracy::StudyOptions so;
+      so.root = root, so.drycell = ro.drycell, so.jobs = jobs;
+      so.runs_dir = root + "/runs/accuracy/" + spec.name;
+      so.out_dir = data_dir;
+      drycell::accuracy::write_study_tables(spec, drycell::accuracy::run_study(spec, so), data_dir);
+      std::ifstream in(data_dir + "/accuracy_summary.md");
+      accuracy_md.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
 
     const Reference ref = load_reference(root + "/reference_data");
     const auto checks = run_checks(runs, ref, cfg);
@@ -73,6 +91,7 @@ int main(int argc, char** argv) {
     rep.out_dir = root + "/reports/out/" + name;
     rep.profile = name;
     rep.description = desc;
+    rep.accuracy_md = accuracy_md;
     rep.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     write_report_data(runs, checks, rep);
     int fig = 0;

@@ -73,6 +73,67 @@ std::string pictures_csv(const std::vector<CaseRun>& runs) {
   return o.str();
 }
 
+// Lowest dryness reached in order with equilibrium and no instability: the
+// sweep stops being trusted at its first failing state.
+struct Reach {
+  double lowest_listed = 1, lowest_ok = 1, first_fail = NAN;
+  std::string why;
+};
+Reach reach_of(const CaseRun& r) {
+  Reach a;
+  for (const auto& s : r.states) a.lowest_listed = std::min(a.lowest_listed, s.x_nominal);
+  bool ok = true;
+  for (const auto& s : r.states) {
+    if (ok && s.equilibrium && s.stop_reason != "unstable") { a.lowest_ok = s.x_nominal; continue; }
+    if (ok) a.first_fail = s.x_nominal, a.why = s.stop_reason + (s.diagnostic.empty() ? "" : ": " + s.diagnostic);
+    ok = false;
+  }
+  return a;
+}
+
+// Tissue sweeps of this profile, plus those of any other profile's run
+// folder on this machine (runs/validation/<other>/), so the quick report
+// also shows what paper-resolution runs reached. `source` says which.
+std::vector<std::pair<CaseRun, std::string>> stability_runs(const std::vector<CaseRun>& runs, const ReportOptions& opt) {
+  std::vector<std::pair<CaseRun, std::string>> out;
+  for (const auto& r : runs)
+    if (r.scene == "tissue") out.push_back({r, opt.profile});
+  const fs::path all = fs::path(opt.root) / "runs" / "validation";
+  if (!fs::exists(all)) return out;
+  for (const auto& prof : fs::directory_iterator(all)) {
+    if (!prof.is_directory() || prof.path().filename() == opt.profile) continue;
+    for (const auto& c : fs::directory_iterator(prof.path())) {
+      CaseRun r;
+      r.folder = c.path().string();
+      r.name = c.path().filename().string();
+      if (r.name.find("_paper") == std::string::npos || !fs::exists(r.folder + "/sweep.csv")) continue;
+      try {
+        read_results(r);
+      } catch (const std::exception&) {
+        continue;  // an unfinished folder: nothing to show
+      }
+      if (r.states.empty() || r.states.front().cells < 2) continue;
+      r.material = r.name.substr(0, r.name.find('_'));
+      const auto a = r.name.find('_'), b = r.name.rfind('_');
+      r.variant = r.name.substr(a + 1, b - a - 1);
+      r.resolution = "paper";
+      out.push_back({r, prof.path().filename().string()});
+    }
+  }
+  return out;
+}
+
+std::string stability_csv(const std::vector<std::pair<CaseRun, std::string>>& rs) {
+  std::ostringstream o;
+  o << "case,material,variant,resolution,source_profile,lowest_listed,lowest_reached,first_failure,failure,paper_limit\n";
+  for (const auto& [r, src] : rs) {
+    const Reach a = reach_of(r);
+    o << r.name << "," << r.material << "," << r.variant << "," << r.resolution << "," << src << "," << a.lowest_listed
+      << "," << a.lowest_ok << "," << a.first_fail << "," << clean(a.why) << ",0.3\n";
+  }
+  return o.str();
+}
+
 std::string summary_md(const std::vector<CaseRun>& runs, const std::vector<CheckResult>& cs, const ReportOptions& opt) {
   std::ostringstream o;
   int pass = 0, fail = 0, na = 0, req_fail = 0;
@@ -100,6 +161,18 @@ std::string summary_md(const std::vector<CaseRun>& runs, const std::vector<Check
     o << "| " << r.name << " | " << (r.states.empty() ? 0 : r.states.front().particles) << " | " << r.states.size()
       << "/" << r.expected_states << " | " << r.steps() << " | " << std::setprecision(1) << r.wall_time() << " | "
       << (r.reused ? "yes" : "no") << " |\n";
+  o << "\n## Stability map\n\nLowest X/X0 each tissue sweep reached with equilibrium and no instability, in order "
+       "(the paper's tissues: 0.3). Rows from other profiles' run folders on this machine are marked with their "
+       "profile.\n\n| case | resolution | from profile | lowest listed | lowest reached | first failure |\n"
+       "|---|---|---|---|---|---|\n";
+  o << std::setprecision(2);
+  for (const auto& [r, src] : stability_runs(runs, opt)) {
+    const Reach a = reach_of(r);
+    o << "| " << r.name << " | " << r.resolution << " | " << src << " | " << a.lowest_listed << " | " << a.lowest_ok
+      << " | " << (std::isnan(a.first_fail) ? std::string("none") : std::to_string(a.first_fail).substr(0, 4) + " (" + clean(a.why) + ")")
+      << " |\n";
+  }
+  if (!opt.accuracy_md.empty()) o << "\n" << opt.accuracy_md;
   o << "\n## Why each tolerance\n\n";
   std::string last;
   for (const auto& c : cs)
@@ -120,6 +193,7 @@ void write_report_data(const std::vector<CaseRun>& runs, const std::vector<Check
   atomic_write(data + "/checks.csv", checks_csv(checks));
   atomic_write(data + "/runs.csv", runs_csv(runs));
   atomic_write(data + "/pictures.csv", pictures_csv(runs));
+  atomic_write(data + "/stability_map.csv", stability_csv(stability_runs(runs, opt)));
   atomic_write(data + "/profile.txt", opt.profile + "\n" + opt.description + "\n");
   fs::copy_file(opt.root + "/reference_data/literature_points.csv", data + "/literature_points.csv",
                 fs::copy_options::overwrite_existing);

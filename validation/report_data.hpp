@@ -14,6 +14,7 @@ struct ReportOptions {
   std::string out_dir;  // reports/out/<profile>
   std::string profile, description;
   double wall_time = 0;
+  std::string accuracy_md;  // the accuracy-cost study's summary section, if the profile ran one
 };
 
 void write_report_data(const std::vector<CaseRun>& runs, const std::vector<CheckResult>& checks,
