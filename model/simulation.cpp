@@ -83,7 +83,7 @@ double Simulation::stable_dt(std::string* limiter) const {
   std::string stiffest;
   for (const auto& e : effects_) {
     const double d = e->dt_limit(s_);
-    if (e->wall_spring()) {
+    if (e->wall_spring() && combine_springs_) {
       if (!std::isfinite(d)) continue;
       omega2 += 1.0 / (d * d);
       if (1.0 / (d * d) > omega2_max) omega2_max = 1.0 / (d * d), stiffest = std::string(e->name());

@@ -32,6 +32,9 @@ class Simulation {
   bool has(std::string_view name) const { return effect(name) != nullptr; }
   // Smallest time step any listed effect allows now, and which one sets it.
   double stable_dt(std::string* limiter = nullptr) const;
+  // false: wall-spring limits as a plain minimum, as if each spring acted
+  // alone ([run] spring_limits = "separate"; shown unstable in docs/stability.md).
+  void combine_wall_springs(bool yes) { combine_springs_ = yes; }
 
  private:
   NeighbourRequest request() const;
@@ -39,6 +42,7 @@ class Simulation {
   std::vector<std::unique_ptr<Effect>> effects_;
   Neighbours nb_;
   double skin_factor_;
+  bool combine_springs_ = true;
 };
 
 }  // namespace drycell

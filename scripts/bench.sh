@@ -40,6 +40,8 @@
 #                     "all": gate everything regardless
 #   UPDATE_BASELINE [0]  1: copy this run to BASELINE after the comparison
 #   NO_RUN [0]        1: skip the benchmark run, re-use OUT/bench.json (report only)
+#   ACCURACY [bench/accuracy/quick.toml]  the accuracy-cost study run after the timings
+#   NO_ACCURACY [0]   1: skip the study
 #
 # Exit status: 0 no benchmark slower than the threshold; 1 a benchmark slower
 # than the threshold, a benchmark that failed, or a figure that could not be drawn.
@@ -59,6 +61,8 @@ GATE_MIN_US=${GATE_MIN_US:-5}
 BUSY_GATE=${BUSY_GATE:-serial}
 UPDATE_BASELINE=${UPDATE_BASELINE:-0}
 NO_RUN=${NO_RUN:-0}
+ACCURACY=${ACCURACY:-$root/bench/accuracy/quick.toml}
+NO_ACCURACY=${NO_ACCURACY:-0}
 awkj="$root/bench/benchjson.awk"
 exe="$build/bench/drycell_bench"
 
@@ -246,6 +250,22 @@ awk -F'\t' -v OFS='\t' '
   done
 } > "$OUT/history.tsv"
 
+# ---------------------------------------------------------- accuracy study
+# The short accuracy-cost study (after the timings, so it does not disturb
+# them); its runs are shared with make validate and reused while unchanged.
+acc_ok=0
+if [ "$NO_ACCURACY" != 1 ]; then
+  if "$build/bench/drycell-accuracy" --study "$ACCURACY" --build "$build" --root "$root" --out "$OUT/accuracy" >&2; then
+    acc_ok=1
+    echo ""
+    echo "Accuracy-cost study ($ACCURACY): orders and the error/cost table"
+    sed -n '/^### /,$p' "$OUT/accuracy/accuracy_summary.md"
+  else
+    echo "bench.sh: accuracy study failed" >&2
+    status=1
+  fi
+fi
+
 # ---------------------------------------------------------------- figures
 if command -v gnuplot >/dev/null; then
   nhist=$(($(wc -l < "$OUT/history.tsv") - 1))
@@ -255,6 +275,21 @@ if command -v gnuplot >/dev/null; then
   else
     echo "bench.sh: gnuplot failed" >&2
     status=1
+  fi
+  if [ "$acc_ok" = 1 ]; then
+    # Pareto plot and convergence figure: PNGs, and pages appended to the PDF.
+    acc_common="datadir='$OUT/accuracy'; outdir='$OUT'; rep='$root/reports'"
+    if gnuplot -e "$acc_common; embedded=0" "$root/reports/accuracy.gp" &&
+       gnuplot -e "$acc_common; embedded=0" "$root/reports/convergence.gp" &&
+       gnuplot -e "$acc_common; embedded=1; load '$root/reports/common.gp'; eval pdfterm; set output '$OUT/bench_accuracy.pdf'; load '$root/reports/accuracy.gp'; load '$root/reports/convergence.gp'; unset output"; then
+      if command -v pdfunite >/dev/null && pdfunite "$OUT/bench_report.pdf" "$OUT/bench_accuracy.pdf" "$OUT/bench_all.pdf"; then
+        mv "$OUT/bench_all.pdf" "$OUT/bench_report.pdf"
+      fi
+      echo "bench.sh: accuracy figures: $OUT/fig_accuracy_cost.png, $OUT/fig_accuracy_convergence.png (also in bench_report.pdf)"
+    else
+      echo "bench.sh: gnuplot failed on the accuracy figures" >&2
+      status=1
+    fi
   fi
 else
   echo "bench.sh: gnuplot not installed: no figures (scripts/install-deps.sh installs gnuplot-nox)" >&2

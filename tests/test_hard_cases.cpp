@@ -41,6 +41,34 @@ TEST(HardCases, GrapeCellDriedToATenth) {
   fs::remove_all(dir);
 }
 
+// The remedy of mechanism 6 (docs/stability.md), shown: with the wall-spring
+// limits taken one at a time ("separate") the same cell at 0.9 of the limit
+// blows up in the drying ramp and the guard reports it; combined it is stable.
+TEST(HardCases, SeparateSpringLimitsBlowUpCombinedDoNot) {
+  Scene sc = load_scene(source_path("cases/single_cell/grape_x03_coarse.toml"));
+  sc.states = {1.0, 0.3};
+  sc.run.dt = 0;
+  sc.run.dt_factor = 0.9;
+  const fs::path dir = fs::temp_directory_path() / "drycell_hard_springs";
+  for (bool combined : {false, true}) {
+    fs::remove_all(dir);
+    sc.run.combine_wall_springs = combined;
+    RunOptions opt;
+    opt.out_dir = dir.string();
+    const SceneResult res = run_scene(sc, opt);
+    ASSERT_EQ(res.states.size(), 2u);
+    const auto& dried = res.states[1].result;
+    if (combined) {
+      EXPECT_FALSE(dried.diag.unstable) << dried.diag.message;
+      EXPECT_TRUE(dried.equilibrium) << dried.stop_reason;
+    } else {
+      EXPECT_TRUE(dried.diag.unstable) << "separate limits were expected to fail here: " << dried.stop_reason;
+      RecordProperty("separate_limits_failure", dried.diag.message);
+    }
+  }
+  fs::remove_all(dir);
+}
+
 // The grape 20 % porous tissue (39 slots, 7 pores, 6 a side), dt at 0.9 of
 // the limit, driven hard: a short fresh inflation (not to equilibrium), then
 // one 2e-5 s ramp straight down to X/X0 = 0.1 (the wall contraction and the
