@@ -18,8 +18,9 @@ add_executable(drycell_tests
   test_checks.cpp
   test_checkpoint.cpp
   test_hard_cases.cpp
+  test_accuracy_study.cpp
 )
-target_link_libraries(drycell_tests PRIVATE drycell_validation GTest::gtest_main)
+target_link_libraries(drycell_tests PRIVATE drycell_validation drycell_accuracy GTest::gtest_main)
 target_compile_definitions(drycell_tests PRIVATE
   DRYCELL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   DRYCELL_BINARY="$<TARGET_FILE:drycell>")

@@ -22,11 +22,12 @@ RES = {
 # seen in tissues that leaves about 1 % of area to come). Paper: 1e-4.
 TISSUE_RES = {
     "paper": dict(RES["paper"]),
-    "quick": dict(RES["coarse"], tol="3e-4", dt='"auto"\ndt_factor = 0.8'),
+    "quick": dict(RES["coarse"], tol="3e-4", dt='"auto"\ndt_factor = 0.8', max_steps=1000000),
 }
-# (quick tissues take 0.8 of the smallest stability limit, re-evaluated every
-# check: about 8.6e-9 s, set by the acoustic CFL; the same equilibria as
-# 5e-9 s to 4 digits and half the wall time.)
+# (quick tissues take 0.8 of the stability limit, re-evaluated every check:
+# about 5.8e-9 s fresh, set by the combined wall springs (cell-cell contact
+# the stiffest), falling as sqrt(X/X0) with the wall mass to ~1.6e-9 s at
+# X/X0 = 0.1, where a state needs ~450,000 steps: hence max_steps 1e6.)
 # Tissues have lightly damped collective modes (cells rattling on their
 # pectin springs: nothing in the paper's force set damps a cell's rigid
 # motion), so their cases add relaxation damping (docs/model-decisions.md D13).

@@ -1,0 +1,66 @@
+// The accuracy-cost study's input checks: a malformed study file is an error
+// naming the file, the key and the reason (bench/accuracy_study.hpp).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "bench/accuracy_study.hpp"
+#include "helpers.hpp"
+
+namespace drycell {
+namespace {
+namespace fs = std::filesystem;
+
+fs::path write_study(const std::string& text) {
+  const fs::path p = fs::temp_directory_path() / "drycell_study_test.toml";
+  std::ofstream(p) << text;
+  return p;
+}
+
+const char* kGood = R"([study]
+name = "t"
+[[scene]]
+key = "apple_cell"
+case = "cases/single_cell/apple_x06_coarse.toml"
+resolutions = [4, 5, 6]
+base_resolution = 5
+)";
+
+std::string error_of(const std::string& text) {
+  try {
+    accuracy::load_study(write_study(text).string());
+  } catch (const CaseError& e) {
+    return e.key + ": " + e.reason;
+  }
+  return "";
+}
+
+TEST(AccuracyStudy, GoodFileLoads) {
+  const auto s = accuracy::load_study(write_study(kGood).string());
+  ASSERT_EQ(s.scenes.size(), 1u);
+  EXPECT_EQ(s.scenes[0].resolutions.back(), 6);  // the reference
+  EXPECT_DOUBLE_EQ(s.scenes[0].dt_factor, 0.8);
+}
+
+TEST(AccuracyStudy, BadInputNamesKeyAndReason) {
+  const std::string good = kGood;
+  auto edit = [&](const std::string& from, const std::string& to) {
+    std::string t = good;
+    t.replace(t.find(from), from.size(), to);
+    return t;
+  };
+  EXPECT_EQ(error_of(edit("resolutions = [4, 5, 6]", "resolutions = [4, 6]")),
+            "scene[0].resolutions: a convergence order needs at least 3 resolutions");
+  EXPECT_EQ(error_of(edit("base_resolution = 5", "base_resolution = 7")),
+            "scene[0].base_resolution: must be one of the resolutions");
+  EXPECT_NE(error_of(edit("base_resolution = 5", "base_resolution = 5\ndt_factors = [1.5]")).find("dt_factors"),
+            std::string::npos);
+  EXPECT_NE(error_of(edit("base_resolution = 5", "base_resolution = 5\nresoluton = 3")).find("resoluton"),
+            std::string::npos);
+  EXPECT_EQ(error_of(good + "[extra]\nx = 1\n"), "extra: unknown key");
+  EXPECT_EQ(error_of("[study]\nname = \"t\"\n"), "scene: at least one [[scene]] is needed");
+}
+
+}  // namespace
+}  // namespace drycell
