@@ -20,13 +20,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot read");
-  std::ostringstream o;
-  o << in.rdbuf();
-  return o.str();
-}
 
 std::string num(double v) {
   std::ostringstream o;
@@ -102,8 +95,8 @@ std::vector<Variant> run_study(const StudySpec& spec, const StudyOptions& opt) {
   for (const SceneSpec& e : spec.scenes) {
     const std::string base_path = opt.root + "/" + e.case_file;
     const Scene base = load_scene(base_path);  // bad input stops here, with its message
-    const std::string base_text = slurp(base_path);
-    const std::string mat_text = slurp(base.material_file);
+    const std::string base_text = read_file(base_path);
+    const std::string mat_text = read_file(base.material_file);
     auto add = [&](const std::string& ladder, int res, double f, double kf) {
       Variant v;
       v.scene = e.key, v.ladder = ladder, v.resolution = res, v.dt_factor = f, v.K_factor = kf;
@@ -129,7 +122,7 @@ std::vector<Variant> run_study(const StudySpec& spec, const StudyOptions& opt) {
       txt = set_key(txt, "dt_factor", num(f), "[run]\n");
       txt = set_key(txt, "max_steps", "5000000", "[run]\n");
       const std::string path = (cases_dir / (name + ".toml")).string();
-      if (!fs::exists(path) || slurp(path) != txt) atomic_write(path, txt);  // unchanged: keep its key valid
+      if (!fs::exists(path) || read_file(path) != txt) atomic_write(path, txt);  // unchanged: keep its key valid
       v.run.case_file = fs::relative(path, opt.root).string();
       vs.push_back(v);
     };
@@ -150,7 +143,7 @@ std::vector<Variant> run_study(const StudySpec& spec, const StudyOptions& opt) {
     if (const auto* last = vs[k].run.last()) {
       const std::string sj = vs[k].run.folder + "/" + validation::state_dir_name(last->x_nominal) + "/summary.json";
       std::smatch m;
-      const std::string txt = fs::exists(sj) ? slurp(sj) : "";
+      const std::string txt = fs::exists(sj) ? read_file(sj) : "";
       if (std::regex_search(txt, m, std::regex("\"dt_min_s\":\\s*([-+0-9.eE]+)"))) vs[k].dt_s = std::stod(m.str(1));
     }
   }
@@ -260,7 +253,8 @@ void write_study_tables(const StudySpec& spec, const std::vector<Variant>& vs, c
         if (!(err > 0) || !std::isfinite(err)) continue;
         const double x = std::log(double(v->resolution)), y = std::log(err);
         sx += x, sy += y, sxx += x * x, sxy += x * y, ++n;
-        used += (used.empty() ? "" : " ") + std::to_string(v->resolution);
+        if (!used.empty()) used += ' ';
+        used += std::to_string(v->resolution);
       }
       const double order = n >= 2 ? -(n * sxy - sx * sy) / (n * sxx - sx * sx) : NAN;
       orders << e.key << "," << m.name << "," << xd << "," << order << "," << n << "," << used << "\n";

@@ -121,13 +121,6 @@ void get_state(In& in, State& s, const std::string& path) {
   s.step = in.pod<long>(), s.mass_transferred = in.pod<double>();
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw std::runtime_error(path + ": cannot read");
-  std::ostringstream o;
-  o << f.rdbuf();
-  return o.str();
-}
 
 }  // namespace
 
@@ -135,7 +128,7 @@ std::string scene_digest(const Scene& sc) {
   // FNV-1a over both files' bytes: cheap, and any edit changes it.
   std::uint64_t hsh = 1469598103934665603ull;
   for (const auto& path : {sc.case_file, sc.material_file})
-    for (unsigned char ch : slurp(path)) hsh = (hsh ^ ch) * 1099511628211ull;
+    for (unsigned char ch : read_file(path)) hsh = (hsh ^ ch) * 1099511628211ull;
   std::ostringstream o;
   o << std::hex << hsh;
   return o.str();
@@ -163,7 +156,7 @@ void write_checkpoint(const std::string& path, const SweepCheckpoint& ck) {
 }
 
 SweepCheckpoint read_checkpoint(const std::string& path, const Scene& sc, const State& base) {
-  In in(slurp(path), path);
+  In in(read_file(path), path);
   for (char ch : kMagic)
     if (in.pod<char>() != ch) throw std::runtime_error(path + ": not a DryCell checkpoint");
   SweepCheckpoint ck;

@@ -12,6 +12,7 @@
 #include <sys/wait.h>
 #include <thread>
 
+#include "io/atomic_file.hpp"
 #include "io/scene.hpp"
 
 namespace drycell::validation {
@@ -19,11 +20,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot read");
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 // FNV-1a, 64 bit: a content fingerprint, not a security hash.
 void fnv(unsigned long long& h, const std::string& s) {
@@ -36,9 +32,9 @@ std::string quote(const std::string& s) { return "'" + s + "'"; }
 
 std::string input_key(const std::string& case_file, const std::string& material_file, const std::string& program) {
   unsigned long long h = 1469598103934665603ULL;
-  fnv(h, slurp(case_file));
-  fnv(h, slurp(material_file));
-  fnv(h, slurp(program));
+  fnv(h, read_file(case_file));
+  fnv(h, read_file(material_file));
+  fnv(h, read_file(program));
   char buf[32];
   std::snprintf(buf, sizeof buf, "%016llx", h);
   return buf;
@@ -65,7 +61,7 @@ void run_cases(std::vector<CaseRun>& runs, const RunnerOptions& opt) {
     for (int n : sc.layout.row_counts) cells += n;
     cost[k] = static_cast<double>(cells) * sc.layout.per_side * sc.layout.per_side * sc.states.size();
     const std::string key_file = r.folder + "/input.key";
-    r.reused = fs::exists(key_file) && fs::exists(r.folder + "/sweep.csv") && slurp(key_file) == keys[k];
+    r.reused = fs::exists(key_file) && fs::exists(r.folder + "/sweep.csv") && read_file(key_file) == keys[k];
     if (!r.reused) todo.push_back(k);
   }
   // Largest cases first, so the small ones fill the tail and no core idles.

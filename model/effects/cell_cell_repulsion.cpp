@@ -1,7 +1,5 @@
 // Cell-cell LJ repulsion between wall particles of different cells (paper
 // eq. A.22): cells never interpenetrate. r0 is the pectin gap T_p (decision D8).
-#include <limits>
-
 #include "lj_contact.hpp"
 
 namespace drycell::effects {
@@ -17,12 +15,7 @@ class CellCellRepulsion final : public Effect {
     return lj_energy(s, nb, Family::CellCell, band(s));
   }
   bool wall_spring() const override { return true; }
-  double dt_limit(const State& s) const override {
-    double m = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < s.p.size(); ++i)
-      if (!s.p.is_fluid(i)) m = std::min(m, s.p.mass[i]);
-    return lj_dt_limit(s.c.f0_rc, s.c.r0_cc, m);
-  }
+  double dt_limit(const State& s) const override { return lj_dt_limit(s.c.f0_rc, s.c.r0_cc, min_wall_mass(s)); }
 };
 
 }  // namespace

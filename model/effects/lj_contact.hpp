@@ -2,7 +2,9 @@
 // Shared loop of the Lennard-Jones contact effects: force on every particle of
 // the listed families from its partners in the band lo <= r < hi, where the
 // band is (0, r0) for repulsion and (r0, range r0) for attraction.
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "../lennard_jones.hpp"
 #include "effects.hpp"
@@ -74,6 +76,14 @@ inline double lj_energy(const State& s, const Neighbours& nb, Family fam, const 
       E += band_energy(r, band);
     }
   return E;
+}
+
+// Lightest wall particle (wall masses fall with drying).
+inline double min_wall_mass(const State& s) {
+  double m = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < s.p.size(); ++i)
+    if (!s.p.is_fluid(i)) m = std::min(m, s.p.mass[i]);
+  return m;
 }
 
 // Contact stiffness limit: dt < sqrt(m / k) with k = |dF/dr| at r = 0.8 r0,

@@ -1,7 +1,5 @@
 // Wall-wall LJ repulsion between non-bonded particles of one cell (ring gap
 // >= 2): stops a wrinkling wall from passing through itself.
-#include <limits>
-
 #include "lj_contact.hpp"
 
 namespace drycell::effects {
@@ -17,12 +15,7 @@ class WallWallRepulsion final : public Effect {
     return lj_energy(s, nb, Family::WallWall, band(s));
   }
   bool wall_spring() const override { return true; }
-  double dt_limit(const State& s) const override {
-    double m = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < s.p.size(); ++i)
-      if (!s.p.is_fluid(i)) m = std::min(m, s.p.mass[i]);
-    return lj_dt_limit(s.c.f0_rw, s.c.r0_ww, m);
-  }
+  double dt_limit(const State& s) const override { return lj_dt_limit(s.c.f0_rw, s.c.r0_ww, min_wall_mass(s)); }
 };
 
 }  // namespace
