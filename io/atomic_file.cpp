@@ -32,4 +32,13 @@ std::string read_file(const std::string& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+std::string files_digest(const std::vector<std::string>& paths) {
+  unsigned long long h = 1469598103934665603ULL;
+  for (const auto& path : paths)
+    for (unsigned char c : read_file(path)) h = (h ^ c) * 1099511628211ULL;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%016llx", h);
+  return buf;
+}
+
 }  // namespace drycell

@@ -124,15 +124,7 @@ void get_state(In& in, State& s, const std::string& path) {
 
 }  // namespace
 
-std::string scene_digest(const Scene& sc) {
-  // FNV-1a over both files' bytes: cheap, and any edit changes it.
-  std::uint64_t hsh = 1469598103934665603ull;
-  for (const auto& path : {sc.case_file, sc.material_file})
-    for (unsigned char ch : read_file(path)) hsh = (hsh ^ ch) * 1099511628211ull;
-  std::ostringstream o;
-  o << std::hex << hsh;
-  return o.str();
-}
+std::string scene_digest(const Scene& sc) { return files_digest({sc.case_file, sc.material_file}); }
 
 void write_checkpoint(const std::string& path, const SweepCheckpoint& ck) {
   Out o;

@@ -34,8 +34,8 @@ StateResult run_state(Simulation& sim, double x_from, double x_to, const DryingC
   State last_good = s;  // copied at every passing check (same sizes: no reallocation)
   bool just_resumed = resume != nullptr;
   for (;;) {
-    const long n0 = s.step - step0;
-    if (obs && rc.checkpoint_interval > 0 && n0 > 0 && n0 % rc.checkpoint_interval == 0 && !just_resumed) {
+    const long n = s.step - step0;
+    if (obs && rc.checkpoint_interval > 0 && n > 0 && n % rc.checkpoint_interval == 0 && !just_resumed) {
       pg.detector = eq.save();
       RunProgress now = pg;
       now.wall_before += std::chrono::duration<double>(clock::now() - t0).count();
@@ -45,7 +45,6 @@ StateResult run_state(Simulation& sim, double x_from, double x_to, const DryingC
     const double tin = s.time - start;
     apply_dryness(s, dry, x_from, x_to, tin);
     eq.allow(tin >= dry.ramp_time);
-    const long n = s.step - step0;
     if (n % rc.check_interval == 0) {
       Diagnostic d = check_stability(s, rc.stab);
       if (!d.unstable && rc.dt <= 0 && dt < 1e-3 * pg.dt_first) {

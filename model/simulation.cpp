@@ -80,13 +80,14 @@ void Simulation::step(double dt) {
 double Simulation::stable_dt(std::string* limiter) const {
   double best = std::numeric_limits<double>::infinity();
   double omega2 = 0, omega2_max = 0;  // wall springs: their squared frequencies add
-  std::string stiffest;
+  std::string_view stiffest;
   for (const auto& e : effects_) {
     const double d = e->dt_limit(s_);
     if (e->wall_spring() && combine_springs_) {
       if (!std::isfinite(d)) continue;
-      omega2 += 1.0 / (d * d);
-      if (1.0 / (d * d) > omega2_max) omega2_max = 1.0 / (d * d), stiffest = std::string(e->name());
+      const double w2 = 1.0 / (d * d);
+      omega2 += w2;
+      if (w2 > omega2_max) omega2_max = w2, stiffest = e->name();
       continue;
     }
     if (d < best) {
@@ -96,7 +97,7 @@ double Simulation::stable_dt(std::string* limiter) const {
   }
   if (omega2 > 0 && 1.0 / std::sqrt(omega2) < best) {
     best = 1.0 / std::sqrt(omega2);
-    if (limiter) *limiter = "wall_springs (stiffest: " + stiffest + ")";
+    if (limiter) *limiter = "wall_springs (stiffest: " + std::string(stiffest) + ")";
   }
   // Force criterion (Monaghan 1992): dt < 0.25 sqrt(h / |a|max), from the
   // forces of the last step. It catches what no single effect's own limit

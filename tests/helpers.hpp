@@ -5,10 +5,12 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "io/case_runner.hpp"
 #include "io/scene.hpp"
 #include "model/drying.hpp"
 #include "model/geometry.hpp"
@@ -41,6 +43,21 @@ inline State make_state(const Material& m, int per_side, std::vector<int> rows =
   State s = build_state(m, lay);
   update_cell_geometry(s);
   return s;
+}
+
+// An empty folder under the system temp dir (what was there is removed).
+inline std::filesystem::path fresh_temp_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / name;
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+// run_scene into a fresh temporary folder `dir` (left in place for reading).
+inline SceneResult run_scene_in(const Scene& sc, const std::filesystem::path& dir) {
+  std::filesystem::remove_all(dir);
+  RunOptions opt;
+  opt.out_dir = dir.string();
+  return run_scene(sc, opt);
 }
 
 // A number for RecordProperty / messages, in scientific notation.

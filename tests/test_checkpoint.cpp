@@ -64,11 +64,8 @@ class Checkpoint : public ::testing::TestWithParam<int> {};
 
 TEST_P(Checkpoint, ResumedEqualsUninterrupted) {
   const Scene sc = small_sweep();
-  const fs::path root = fs::temp_directory_path() / ("drycell_ckpt_" + std::to_string(GetParam()));
-  fs::remove_all(root);
-  RunOptions whole;
-  whole.out_dir = (root / "whole").string();
-  const SceneResult a = run_scene(sc, whole);
+  const fs::path root = test::fresh_temp_dir("drycell_ckpt_" + std::to_string(GetParam()));
+  const SceneResult a = test::run_scene_in(sc, root / "whole");
   ASSERT_EQ(a.states.size(), 2u);
   EXPECT_FALSE(fs::exists(root / "whole" / "checkpoint.bin")) << "a finished sweep leaves no checkpoint";
 
@@ -99,11 +96,8 @@ TEST_P(Checkpoint, ResumedEqualsUninterrupted) {
 INSTANTIATE_TEST_SUITE_P(StopPoints, Checkpoint, ::testing::Values(1, 4));
 
 TEST(Checkpoint, StopPointsCoverBothStates) {
-  RunOptions o;
-  const fs::path root = fs::temp_directory_path() / "drycell_ckpt_probe";
-  fs::remove_all(root);
-  o.out_dir = root.string();
-  const SceneResult r = run_scene(small_sweep(), o);
+  const fs::path root = test::fresh_temp_dir("drycell_ckpt_probe");
+  const SceneResult r = test::run_scene_in(small_sweep(), root);
   ASSERT_EQ(r.states.size(), 2u);
   EXPECT_GT(r.states[0].result.steps, 700) << "checkpoint 1 must fall inside the fresh state";
   EXPECT_LT(r.states[0].result.steps, 4 * 700) << "checkpoint 4 must fall inside the dried state";
@@ -112,8 +106,7 @@ TEST(Checkpoint, StopPointsCoverBothStates) {
 
 TEST(Checkpoint, ResumeWithoutCheckpointIsAnError) {
   RunOptions o;
-  const fs::path root = fs::temp_directory_path() / "drycell_ckpt_none";
-  fs::remove_all(root);
+  const fs::path root = test::fresh_temp_dir("drycell_ckpt_none");
   o.out_dir = root.string();
   o.resume = true;
   try {

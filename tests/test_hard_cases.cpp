@@ -24,11 +24,8 @@ TEST(HardCases, GrapeCellDriedToATenth) {
   sc.states = {1.0, 0.3, 0.1};
   sc.run.dt = 0;  // adaptive
   sc.run.dt_factor = 0.9;
-  const fs::path dir = fs::temp_directory_path() / "drycell_hard_cell";
-  fs::remove_all(dir);
-  RunOptions opt;
-  opt.out_dir = dir.string();
-  const SceneResult res = run_scene(sc, opt);
+  const fs::path dir = test::fresh_temp_dir("drycell_hard_cell");
+  const SceneResult res = test::run_scene_in(sc, dir);
   ASSERT_EQ(res.states.size(), 3u);
   double A_prev = 1.01;
   for (const auto& st : res.states) {
@@ -49,13 +46,10 @@ TEST(HardCases, SeparateSpringLimitsBlowUpCombinedDoNot) {
   sc.states = {1.0, 0.3};
   sc.run.dt = 0;
   sc.run.dt_factor = 0.9;
-  const fs::path dir = fs::temp_directory_path() / "drycell_hard_springs";
+  const fs::path dir = test::fresh_temp_dir("drycell_hard_springs");
   for (bool combined : {false, true}) {
-    fs::remove_all(dir);
     sc.run.combine_wall_springs = combined;
-    RunOptions opt;
-    opt.out_dir = dir.string();
-    const SceneResult res = run_scene(sc, opt);
+    const SceneResult res = test::run_scene_in(sc, dir);
     ASSERT_EQ(res.states.size(), 2u);
     const auto& dried = res.states[1].result;
     if (combined) {

@@ -101,11 +101,8 @@ TEST(TissueRun, DriedDenseTissueCellsNeverInterpenetrate) {
   sc.layout.row_counts = {3, 2, 3};  // 8 cells: every cell touches others, seconds to run
   sc.states = {1.0, 0.4};
   sc.name = "apple_mini_dense_test";
-  const fs::path dir = fs::temp_directory_path() / "drycell_tissue_test";
-  fs::remove_all(dir);
-  RunOptions opt;
-  opt.out_dir = dir.string();
-  const SceneResult res = run_scene(sc, opt);
+  const fs::path dir = test::fresh_temp_dir("drycell_tissue_test");
+  const SceneResult res = test::run_scene_in(sc, dir);
   ASSERT_EQ(res.states.size(), 2u);
   for (const auto& st : res.states) {
     EXPECT_NE(st.result.stop_reason, "unstable") << st.result.diag.message;

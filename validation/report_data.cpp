@@ -114,9 +114,7 @@ std::vector<std::pair<CaseRun, std::string>> stability_runs(const std::vector<Ca
       }
       if (r.states.empty() || r.states.front().cells < 2) continue;
       r.material = r.name.substr(0, r.name.find('_'));
-      const auto a = r.name.find('_'), b = r.name.rfind('_');
-      r.variant = r.name.substr(a + 1, b - a - 1);
-      r.resolution = "paper";
+      parse_case_name(r);
       out.push_back({r, prof.path().filename().string()});
     }
   }

@@ -58,6 +58,13 @@ void read_cells(const std::string& path, StateRow& row) {
 
 }  // namespace
 
+void parse_case_name(CaseRun& run) {
+  const std::string& n = run.name;
+  const auto a = n.find('_'), b = n.rfind('_');
+  run.variant = a != b ? n.substr(a + 1, b - a - 1) : n;
+  run.resolution = n.substr(b + 1);
+}
+
 void read_results(CaseRun& run) {
   const std::string path = run.folder + "/sweep.csv";
   if (!std::filesystem::exists(path)) throw std::runtime_error(path + ": missing (the run did not finish)");

@@ -34,6 +34,10 @@ struct CaseRun {
   const StateRow* last() const { return states.empty() ? nullptr : &states.back(); }
 };
 
+// Case names follow <material>_<variant>_<resolution>: fills variant and
+// resolution from run.name (the whole name is the variant if it has one '_').
+void parse_case_name(CaseRun& run);
+
 // Reads OUT/sweep.csv and each state's cells.csv. Throws std::runtime_error
 // naming the file when something is missing or malformed.
 void read_results(CaseRun& run);

@@ -20,24 +20,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-
-// FNV-1a, 64 bit: a content fingerprint, not a security hash.
-void fnv(unsigned long long& h, const std::string& s) {
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ULL;
-}
-
 std::string quote(const std::string& s) { return "'" + s + "'"; }
 
 }  // namespace
 
 std::string input_key(const std::string& case_file, const std::string& material_file, const std::string& program) {
-  unsigned long long h = 1469598103934665603ULL;
-  fnv(h, read_file(case_file));
-  fnv(h, read_file(material_file));
-  fnv(h, read_file(program));
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%016llx", h);
-  return buf;
+  return files_digest({case_file, material_file, program});
 }
 
 void run_cases(std::vector<CaseRun>& runs, const RunnerOptions& opt) {
@@ -51,10 +39,7 @@ void run_cases(std::vector<CaseRun>& runs, const RunnerOptions& opt) {
     r.material = sc.material.name;
     r.scene = sc.scene_kind;
     r.expected_states = static_cast<int>(sc.states.size());
-    // Names follow <material>_<variant>_<resolution>.
-    const auto a = sc.name.find('_'), b = sc.name.rfind('_');
-    r.variant = a != b ? sc.name.substr(a + 1, b - a - 1) : sc.name;
-    r.resolution = sc.name.substr(b + 1);
+    parse_case_name(r);
     r.folder = opt.runs_dir + "/" + sc.name;
     keys[k] = input_key(opt.root + "/" + r.case_file, sc.material_file, opt.drycell);
     int cells = 0;
