@@ -1,7 +1,8 @@
 # accuracy.gp - accuracy against cost (accuracy_cost.csv): error in A/A0 (left) and P/P0 (right)
 # against wall time, log-log, one colour per case; Pareto-optimal runs (pareto = 1) filled and
 # joined in order of wall time, dominated runs open. Each point is labelled "resolution dt K".
-# Errors <= 0 cannot be drawn on a log axis and are left out.
+# Errors <= 0 cannot be drawn on a log axis and are left out. Plot commands are joined with '.',
+# not sprintf: gnuplot 5.4's sprintf truncates long results when the format holds '%%'.
 #   gnuplot -e "datadir='D'; outdir='O'; rep='reports'" accuracy.gp      -> fig_accuracy_cost.png
 reset
 load rep.'/common.gp'
@@ -27,13 +28,13 @@ do for [p = 1:2] {
     cmd = 'plot'; sep = ' '; j = 0
     do for [c in cases] {
         j = j + 1; lc = word(PAL, (j - 1) % 6 + 1)
-        cmd = cmd.sep.sprintf('"%s" using (column("wall_time_s")):(pos(abs(column("%s")))) with linespoints pt 7 ps %.2f lw 2.5 lc rgb "%s" title "%s Pareto"', sel(ac, 'pareto=1;case='.c, '-v sortby=wall_time_s'), e, 2*PS, lc, c)
+        cmd = cmd.sep.'"'.sel(ac, 'pareto=1;case='.c, '-v sortby=wall_time_s').'" using (column("wall_time_s")):(pos(abs(column("'.e.'")))) with linespoints pt 7 ps '.gprintf('%.2f', 2*PS).' lw 2.5 lc rgb "'.lc.'" title "'.c.' Pareto"'
         sep = ', '
         if (cnt(ac, 'pareto!=1;case='.c, '') > 0) {
-            cmd = cmd.sep.sprintf('"%s" using (column("wall_time_s")):(pos(abs(column("%s")))) with points pt 6 ps %.2f lw 2 lc rgb "%s" title "%s dominated"', sel(ac, 'pareto!=1;case='.c, ''), e, 1.8*PS, lc, c)
+            cmd = cmd.sep.'"'.sel(ac, 'pareto!=1;case='.c, '').'" using (column("wall_time_s")):(pos(abs(column("'.e.'")))) with points pt 6 ps '.gprintf('%.2f', 1.8*PS).' lw 2 lc rgb "'.lc.'" title "'.c.' dominated"'
         }
     }
-    cmd = cmd.sep.sprintf('"%s" using (column("wall_time_s")):(pos(abs(column("%s")))):(sprintf("%%s dt=%%s K=%%s", strcol("resolution"), strcol("dt_s"), strcol("K_Pa"))) notitle with labels offset char 0.8, char 0.7 left font ",10" tc ls 101', sel(ac, '', ''), e)
+    cmd = cmd.sep.'"'.sel(ac, '', '').'" using (column("wall_time_s")):(pos(abs(column("'.e.'")))):(sprintf("%s dt=%s K=%s", strcol("resolution"), strcol("dt_s"), strcol("K_Pa"))) notitle with labels offset char 0.8, char 0.7 left font ",10" tc ls 101'
     eval cmd
 }
 unset multiplot

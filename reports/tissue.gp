@@ -9,7 +9,8 @@ set datafile separator whitespace
 set datafile nocolumnheaders
 walls = sprintf("< awk -f '%s/ring.awk' '%s'", rep, xyz)
 fluid = sprintf("< awk -f '%s/ring.awk' -v what=fluid '%s'", rep, xyz)
-info = system(sprintf("awk 'NR>2{n[$1]++; if(!($5 in c)){c[$5]=1; k++}} END{printf \"%%d cells, %%d wall + %%d fluid particles\", k, n[\"W\"], n[\"F\"]}' '%s'", xyz))
+# joined with '.', not sprintf: gnuplot 5.4's sprintf truncates long results when the format holds '%%'
+info = system("awk 'NR>2{n[$1]++; if(!($5 in c)){c[$5]=1; k++}} END{printf \"%d cells, %d wall + %d fluid particles\", k, n[\"W\"], n[\"F\"]}' '".xyz."'")
 set title sprintf("%s   X/X0 = %s   (%s)", case, xstate, info) font ",18"
 set size ratio -1
 set xlabel 'x (um)'

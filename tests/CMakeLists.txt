@@ -33,3 +33,8 @@ gtest_discover_tests(drycell_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   DISCOVERY_TIMEOUT 30
   PROPERTIES TIMEOUT 120 ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+
+# The report scripts under checkout paths of several lengths (a gnuplot string-length bug once
+# broke CI's report only; see the script).
+add_test(NAME report_long_path COMMAND bash ${CMAKE_SOURCE_DIR}/tests/report_long_path.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(report_long_path PROPERTIES TIMEOUT 120)

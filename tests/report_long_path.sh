@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# report_long_path.sh SOURCE_DIR - draws the report from a fixed data set (tests/fixtures/report_data)
+# with the scripts and data under folders of several path lengths (9 to ~340 characters).
+# Guards against gnuplot command strings being cut short: gnuplot 5.4's sprintf truncates some
+# results when the format holds '%%', depending on the length of the strings it formats, so a
+# report that draws here could fail under CI's checkout path. (The old accuracy.gp failed at 3 of
+# these 6 lengths.) Fails if make_report.sh or gnuplot fails or an expected figure is missing
+# (the fixture has no grape tissue, so that figure is skipped by design).
+set -euo pipefail
+src=$1
+base=$(mktemp -d "${TMPDIR:-/tmp}/drycell_longpath.XXXXXX")
+trap 'rm -rf "$base"' EXIT
+for len in 9 23 37 51 65 340; do
+    deep="$base/p"
+    while [ ${#deep} -lt "$len" ]; do deep="${deep}x"; [ $(( ${#deep} % 60 )) -eq 0 ] && deep="$deep/"; done
+    mkdir -p "$deep/data" "$deep/out"
+    cp -r "$src/reports" "$deep/reports"
+    cp "$src"/tests/fixtures/report_data/* "$deep/data/"
+    if ! bash "$deep/reports/make_report.sh" "$deep/data" "$deep/out" 2> "$base/err" || grep -q 'gnuplot failed' "$base/err"; then
+        cat "$base/err" >&2; echo "report_long_path: the report failed under a ${#deep}-character path" >&2; exit 1
+    fi
+    for f in fig_accuracy_cost fig_accuracy_convergence fig_stability_map fig_single_cell_metrics fig_tissue_apple_mini_quick_0.60 validation; do
+        ext=png; [ $f = validation ] && ext=pdf
+        [ -s "$deep/out/$f.$ext" ] || { ls "$deep/out" >&2; echo "report_long_path: $f.$ext missing under a ${#deep}-character path" >&2; exit 1; }
+    done
+    rm -rf "$base/p"
+done
+echo "report_long_path: report drawn under paths of 9 to 340 characters"
