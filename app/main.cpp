@@ -1,5 +1,5 @@
 // drycell: run a case file, check it, or list the effects a scene can compose.
-//   drycell run CASE.toml [--out DIR] [--threads N] [--quiet] [--resume]
+//   drycell run CASE.toml [--out DIR] [--threads N] [--quiet] [--resume] [--lowest-state X]
 //   drycell check CASE.toml
 //   drycell effects
 // Exit codes: 0 success, 1 a state did not reach equilibrium or went unstable,
@@ -18,9 +18,12 @@
 
 namespace {
 
-int cmd_run(const std::string& case_path, std::string out, int threads, bool quiet, bool resume) {
+int cmd_run(const std::string& case_path, std::string out, int threads, bool quiet, bool resume, double lowest) {
   using namespace drycell;
-  const Scene sc = load_scene(case_path);
+  Scene sc = load_scene(case_path);
+  // A profile may run only the upper part of a sweep (the states are run in
+  // order, each from the previous one's equilibrium, so a prefix is exact).
+  if (lowest > 0) std::erase_if(sc.states, [&](double x) { return x < lowest - 1e-9; });
   if (threads > 0) omp_set_num_threads(threads);
   if (out.empty()) out = "runs/" + sc.name;
   RunOptions opt;
@@ -60,18 +63,21 @@ int main(int argc, char** argv) {
   std::string case_path, out;
   int threads = 0;
   bool quiet = false, resume = false;
+  double lowest = 0;
   auto* run = app.add_subcommand("run", "run a case file");
   run->add_option("case", case_path, "case file (.toml)")->required();
   run->add_option("--out", out, "output folder (default runs/<case name>)");
   run->add_option("--threads", threads, "OpenMP threads (default: all cores)");
   run->add_flag("--quiet", quiet, "no progress or summary lines");
   run->add_flag("--resume", resume, "continue from OUT/checkpoint.bin ([run] checkpoint_interval)");
+  run->add_option("--lowest-state", lowest, "run only the states with X/X0 >= this (default: all)")
+      ->check(CLI::Range(1e-6, 1.0));
   auto* check = app.add_subcommand("check", "validate a case file and exit");
   check->add_option("case", case_path, "case file (.toml)")->required();
   app.add_subcommand("effects", "list the effects a case file can name");
   CLI11_PARSE(app, argc, argv);
   try {
-    if (*run) return cmd_run(case_path, out, threads, quiet, resume);
+    if (*run) return cmd_run(case_path, out, threads, quiet, resume, lowest);
     if (*check) {
       const auto sc = drycell::load_scene(case_path);
       std::printf("%s: ok (%s, %zu states, %zu effects)\n", case_path.c_str(), sc.scene_kind.c_str(),

@@ -19,6 +19,7 @@ add_executable(drycell_tests
   test_checkpoint.cpp
   test_hard_cases.cpp
   test_accuracy_study.cpp
+  test_cli.cpp
 )
 target_link_libraries(drycell_tests PRIVATE drycell_validation drycell_accuracy GTest::gtest_main)
 target_compile_definitions(drycell_tests PRIVATE

@@ -67,6 +67,11 @@ int main(int argc, char** argv) {
     ro.root = root;
     ro.runs_dir = root + "/runs/validation/" + name;
     ro.jobs = jobs;
+    if (const toml::node* lo = t["cases"]["lowest_state"].node()) {
+      const auto v = lo->value<double>();
+      if (!v || !(*v > 0 && *v <= 1)) throw drycell::CaseError{pfile, "cases.lowest_state", "must be a number in (0, 1]"};
+      ro.lowest_state = *v;
+    }
     if (!fs::exists(ro.drycell)) throw drycell::CaseError{ro.drycell, "--build", "drycell program not found"};
     run_cases(runs, ro);
     // The accuracy-cost study the profile names (bench/accuracy/*.toml); its

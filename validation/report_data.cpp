@@ -91,9 +91,10 @@ Reach reach_of(const CaseRun& r) {
   return a;
 }
 
-// Tissue sweeps of this profile, plus those of any other profile's run
-// folder on this machine (runs/validation/<other>/), so the quick report
-// also shows what paper-resolution runs reached. `source` says which.
+// Tissue sweeps of this profile, plus the dense and 20 % porous tissues of
+// any other profile's run folder on this machine (runs/validation/<other>/),
+// so the quick report also shows what the stability and paper profiles
+// reached. `source` says which.
 std::vector<std::pair<CaseRun, std::string>> stability_runs(const std::vector<CaseRun>& runs, const ReportOptions& opt) {
   std::vector<std::pair<CaseRun, std::string>> out;
   for (const auto& r : runs)
@@ -106,7 +107,8 @@ std::vector<std::pair<CaseRun, std::string>> stability_runs(const std::vector<Ca
       CaseRun r;
       r.folder = c.path().string();
       r.name = c.path().filename().string();
-      if (r.name.find("_paper") == std::string::npos || !fs::exists(r.folder + "/sweep.csv")) continue;
+      parse_case_name(r);
+      if ((r.variant != "dense" && r.variant != "porous20") || !fs::exists(r.folder + "/sweep.csv")) continue;
       try {
         read_results(r);
       } catch (const std::exception&) {
@@ -114,7 +116,6 @@ std::vector<std::pair<CaseRun, std::string>> stability_runs(const std::vector<Ca
       }
       if (r.states.empty() || r.states.front().cells < 2) continue;
       r.material = r.name.substr(0, r.name.find('_'));
-      parse_case_name(r);
       out.push_back({r, prof.path().filename().string()});
     }
   }

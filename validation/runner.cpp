@@ -38,13 +38,15 @@ void run_cases(std::vector<CaseRun>& runs, const RunnerOptions& opt) {
     r.name = sc.name;
     r.material = sc.material.name;
     r.scene = sc.scene_kind;
-    r.expected_states = static_cast<int>(sc.states.size());
+    r.expected_states = static_cast<int>(
+        std::count_if(sc.states.begin(), sc.states.end(), [&](double x) { return x >= opt.lowest_state - 1e-9; }));
     parse_case_name(r);
     r.folder = opt.runs_dir + "/" + sc.name;
     keys[k] = input_key(opt.root + "/" + r.case_file, sc.material_file, opt.drycell);
+    if (opt.lowest_state > 0) keys[k] += " lowest_state " + std::to_string(opt.lowest_state);
     int cells = 0;
     for (int n : sc.layout.row_counts) cells += n;
-    cost[k] = static_cast<double>(cells) * sc.layout.per_side * sc.layout.per_side * sc.states.size();
+    cost[k] = static_cast<double>(cells) * sc.layout.per_side * sc.layout.per_side * r.expected_states;
     const std::string key_file = r.folder + "/input.key";
     r.reused = fs::exists(key_file) && fs::exists(r.folder + "/sweep.csv") && read_file(key_file) == keys[k];
     if (!r.reused) todo.push_back(k);
@@ -60,7 +62,9 @@ void run_cases(std::vector<CaseRun>& runs, const RunnerOptions& opt) {
       fs::remove_all(r.folder);
       fs::create_directories(r.folder);
       const std::string cmd = quote(opt.drycell) + " run " + quote(opt.root + "/" + r.case_file) + " --out " +
-                              quote(r.folder) + " --threads 1 --quiet > " + quote(r.folder + "/log.txt") + " 2>&1";
+                              quote(r.folder) + " --threads 1 --quiet" +
+                              (opt.lowest_state > 0 ? " --lowest-state " + std::to_string(opt.lowest_state) : std::string()) +
+                              " > " + quote(r.folder + "/log.txt") + " 2>&1";
       const int st = std::system(cmd.c_str());
       r.exit_code = WIFEXITED(st) ? WEXITSTATUS(st) : 128;
       if (r.exit_code == 0 || r.exit_code == 1) {

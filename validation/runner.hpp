@@ -14,6 +14,7 @@ struct RunnerOptions {
   std::string root;      // repository root (case paths are relative to it)
   std::string runs_dir;  // where run folders go
   int jobs = 1;          // cases at once
+  double lowest_state = 0;  // run only states with X/X0 >= this (0: all)
 };
 
 // Fills runs (name, folder, flags) and runs what is out of date.

@@ -1,0 +1,47 @@
+// The drycell command line: --lowest-state runs the exact prefix of a sweep
+// (what a validation profile's [cases] lowest_state asks for).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "helpers.hpp"
+
+#ifndef DRYCELL_BINARY
+#error "DRYCELL_BINARY must be defined by tests/CMakeLists.txt"
+#endif
+
+namespace drycell {
+namespace {
+namespace fs = std::filesystem;
+
+int run_cli(const std::string& args) {
+  const std::string line = std::string("'") + DRYCELL_BINARY + "' " + args + " > /dev/null 2>&1";
+  const int st = std::system(line.c_str());
+  return WIFEXITED(st) ? WEXITSTATUS(st) : 128;
+}
+
+int csv_rows(const fs::path& p) {
+  std::ifstream in(p);
+  int n = -1;  // the header
+  for (std::string line; std::getline(in, line);) n += !line.empty();
+  return n;
+}
+
+TEST(Cli, LowestStateRunsOnlyTheUpperStates) {
+  const fs::path dir = test::fresh_temp_dir("cli_lowest");
+  const std::string c = test::source_path("cases/single_cell/apple_x03_coarse.toml");  // states [1.0, 0.3]
+  EXPECT_EQ(run_cli("run '" + c + "' --quiet --threads 1 --lowest-state 0.5 --out '" + (dir / "a").string() + "'"), 0);
+  EXPECT_EQ(csv_rows(dir / "a" / "sweep.csv"), 1);
+  EXPECT_TRUE(fs::exists(dir / "a" / "state_1.00" / "summary.json"));
+  EXPECT_FALSE(fs::exists(dir / "a" / "state_0.30"));
+  // Out of range: refused before any run folder is made.
+  EXPECT_NE(run_cli("run '" + c + "' --quiet --lowest-state 0 --out '" + (dir / "b").string() + "'"), 0);
+  EXPECT_FALSE(fs::exists(dir / "b"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace drycell
