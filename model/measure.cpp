@@ -165,7 +165,10 @@ SystemMetrics measure(const State& s, const Neighbours& nb, bool with_consistenc
 }
 
 void update_cell_geometry(State& s) {
-  for (Cell& c : s.cells) {
+  const int nc = static_cast<int>(s.cells.size());
+#pragma omp parallel for schedule(static) if (nc > 4)
+  for (int k = 0; k < nc; ++k) {
+    Cell& c = s.cells[k];
     double A2 = 0, P = 0, lam = 0;
     for (int e = 0; e < c.wall_count; ++e) {
       const auto a = s.p.x.col(c.wall(e)), b = s.p.x.col(c.wall(e + 1));

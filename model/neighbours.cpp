@@ -25,7 +25,9 @@ bool Neighbours::needs_rebuild(const State& s) const {
   // A pair can close in by twice the largest displacement; a growing h eats
   // into the same skin. Lists stay exact while the sum fits in the skin.
   double max2 = 0;
-  for (int i = 0; i < s.p.size(); ++i)
+  const int n = s.p.size();
+#pragma omp parallel for schedule(static) reduction(max : max2) if (n > 2000)
+  for (int i = 0; i < n; ++i)
     max2 = std::max(max2, (s.p.x.col(i) - x_built_.col(i)).squaredNorm());
   double used = 2.0 * std::sqrt(max2);
   if (req_.wanted[fi(Family::FluidFluid)]) used += std::max(0.0, 2.0 * (s.h - built_h_));

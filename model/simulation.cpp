@@ -40,8 +40,10 @@ void Simulation::compute_rates(double dt) {
   // (eq. A.14 in closed form, decision D3), the lists are checked and the
   // SPH kernel values of this step are evaluated.
   auto settle = [&] {
-    for (const Cell& c : s_.cells)
-      for (int i = c.fluid_begin; i < c.fluid_begin + c.fluid_count; ++i) p.rho[i] = p.rho2d[i] / c.Z;
+    const int n = p.size();
+#pragma omp parallel for schedule(static) if (n > 2000)
+    for (int i = 0; i < n; ++i)
+      if (p.is_fluid(i)) p.rho[i] = p.rho2d[i] / s_.cells[p.cell[i]].Z;
     if (nb_.needs_rebuild(s_))
       nb_.build(s_);  // also evaluates the SPH pair kernels
     else
@@ -68,10 +70,19 @@ void Simulation::step(double dt) {
       p.mass[i] += dt * p.dmass[i];
     }
   }
-  // Serial sum in index order: the balance is the same whatever the threads.
+  // Per-cell sums in index order, then over cells in order: the balance is
+  // the same whatever the threads.
+  const int nc = static_cast<int>(s_.cells.size());
+  cell_dm_.assign(nc, 0.0);
+#pragma omp parallel for schedule(static) if (n > 4000 && nc > 4)
+  for (int k = 0; k < nc; ++k) {
+    const Cell& c = s_.cells[k];
+    double d = 0;
+    for (int i = c.fluid_begin; i < c.fluid_begin + c.fluid_count; ++i) d += dt * p.dmass[i];
+    cell_dm_[k] = d;
+  }
   double dm = 0;
-  for (int i = 0; i < n; ++i)
-    if (p.is_fluid(i)) dm += dt * p.dmass[i];
+  for (int k = 0; k < nc; ++k) dm += cell_dm_[k];
   s_.mass_transferred += dm;
   s_.time += dt;
   ++s_.step;

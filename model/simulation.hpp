@@ -43,6 +43,7 @@ class Simulation {
   Neighbours nb_;
   double skin_factor_;
   bool combine_springs_ = true;
+  std::vector<double> cell_dm_;  // per-cell fluid mass change of a step (scratch)
 };
 
 }  // namespace drycell

@@ -13,12 +13,14 @@ class EquationOfState final : public Effect {
   Stage stage() const override { return Stage::Thermo; }
   void apply(State& s, const Neighbours&, double) override {
     const double K = s.mat.K, rho0 = s.mat.rho0;
-    for (const Cell& c : s.cells) {
-      for (int i = c.fluid_begin; i < c.fluid_begin + c.fluid_count; ++i) {
-        const double q = s.p.rho[i] / rho0;
-        const double q2 = q * q, q3 = q2 * q;
-        s.p.pressure[i] = c.P_T + K * (q3 * q3 * q - 1.0);
-      }
+    auto& p = s.p;
+    const int n = p.size();
+#pragma omp parallel for schedule(static) if (n > 2000)
+    for (int i = 0; i < n; ++i) {
+      if (!p.is_fluid(i)) continue;
+      const double q = p.rho[i] / rho0;
+      const double q2 = q * q, q3 = q2 * q;
+      p.pressure[i] = s.cells[p.cell[i]].P_T + K * (q3 * q3 * q - 1.0);
     }
   }
   // Acoustic CFL: c^2 = dP/drho = 7 K/rho0 (rho/rho0)^6.
