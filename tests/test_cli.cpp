@@ -8,6 +8,7 @@
 #include <string>
 
 #include "helpers.hpp"
+#include "validation/runner.hpp"
 
 #ifndef DRYCELL_BINARY
 #error "DRYCELL_BINARY must be defined by tests/CMakeLists.txt"
@@ -40,6 +41,35 @@ TEST(Cli, LowestStateRunsOnlyTheUpperStates) {
   // Out of range: refused before any run folder is made.
   EXPECT_NE(run_cli("run '" + c + "' --quiet --lowest-state 0 --out '" + (dir / "b").string() + "'"), 0);
   EXPECT_FALSE(fs::exists(dir / "b"));
+  fs::remove_all(dir);
+}
+
+// A profile's [cases] lowest_state reaches the run through the runner: the
+// sweep stops there, the expected state count follows, and a run made with
+// another lowest state is not reused.
+TEST(Cli, RunnerPassesTheLowestStateAndKeysReuseOnIt) {
+  const fs::path dir = test::fresh_temp_dir("runner_lowest");
+  validation::RunnerOptions ro;
+  ro.drycell = DRYCELL_BINARY;
+  ro.root = DRYCELL_SOURCE_DIR;
+  ro.runs_dir = dir.string();
+  ro.lowest_state = 0.5;
+  auto run = [&] {
+    std::vector<validation::CaseRun> runs(1);
+    runs[0].case_file = "cases/single_cell/apple_x03_coarse.toml";  // states [1.0, 0.3]
+    validation::run_cases(runs, ro);
+    return runs[0];
+  };
+  const auto a = run();
+  EXPECT_EQ(a.expected_states, 1);
+  ASSERT_EQ(a.states.size(), 1u);
+  EXPECT_FALSE(a.reused);
+  EXPECT_TRUE(run().reused);  // same inputs: reused
+  ro.lowest_state = 0;
+  const auto b = run();
+  EXPECT_FALSE(b.reused);
+  EXPECT_EQ(b.expected_states, 2);
+  EXPECT_EQ(b.states.size(), 2u);
   fs::remove_all(dir);
 }
 
