@@ -32,15 +32,18 @@ const Effect* Simulation::effect(std::string_view name) const {
 
 void Simulation::compute_rates(double dt) {
   auto& p = s_.p;
-  p.f.setZero();
-  p.drho2d.setZero();
-  p.dmass.setZero();
+  const int n = p.size();
+#pragma omp parallel for schedule(static) if (n > 2000)
+  for (int i = 0; i < n; ++i) {
+    p.f.col(i).setZero();
+    p.drho2d[i] = 0;
+    p.dmass[i] = 0;
+  }
   update_cell_geometry(s_);
   // Once geometry is settled (h, Z): the 3-D density follows rho = rho*/Z
   // (eq. A.14 in closed form, decision D3), the lists are checked and the
   // SPH kernel values of this step are evaluated.
   auto settle = [&] {
-    const int n = p.size();
 #pragma omp parallel for schedule(static) if (n > 2000)
     for (int i = 0; i < n; ++i)
       if (p.is_fluid(i)) p.rho[i] = p.rho2d[i] / s_.cells[p.cell[i]].Z;
