@@ -43,11 +43,15 @@ int cmd_run(const std::string& case_path, std::string out, int threads, bool qui
   const SceneResult res = run_scene(sc, opt);
   if (tty) std::fprintf(stderr, "\n");
   if (!quiet) {
-    for (const auto& r : res.states)
-      std::printf("%s X/X0=%.2f: %s after %ld steps (%.3g s simulated, %.1f s wall); A/A0 %.4f P/P0 %.4f "
-                  "measured X/X0 %.3f\n",
-                  sc.name.c_str(), r.result.x_nominal, r.result.stop_reason.c_str(), r.result.steps,
-                  r.result.sim_time, r.result.wall_time, r.all.A, r.all.P, r.all.x_measured);
+    for (const auto& r : res.states) {
+      std::printf("%s X/X0=%.2f: %s after %ld steps (%.3g s simulated, %.1f s wall)", sc.name.c_str(),
+                  r.result.x_nominal, r.result.stop_reason.c_str(), r.result.steps, r.result.sim_time,
+                  r.result.wall_time);
+      if (r.result.diag.unstable)
+        std::printf("; no result (see unstable.xyz and last_good.xyz)\n");  // an unstable state's metrics mean nothing
+      else
+        std::printf("; A/A0 %.4f P/P0 %.4f measured X/X0 %.3f\n", r.all.A, r.all.P, r.all.x_measured);
+    }
     std::printf("results in %s\n", out.c_str());
   }
   for (const auto& r : res.states)

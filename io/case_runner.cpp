@@ -156,7 +156,8 @@ std::string state_summary(const Scene& sc, const State& s, const StateRecord& re
   j.end_array();
   j.field("particles", s.p.size()).field("fluid_particles", s.n_fluid()).field("wall_particles", s.n_wall());
   j.field("cells", static_cast<long>(s.cells.size()));
-  j.field("x_over_x0_nominal", r.x_nominal).field("x_over_x0_measured", rec.all.x_measured);
+  j.field("x_over_x0_nominal", r.x_nominal);
+  if (!r.diag.unstable) j.field("x_over_x0_measured", rec.all.x_measured);
   j.field("reading", sc.drying.reading == DryingReading::TurgorControlled ? "turgor_controlled" : "prescribed_moisture");
   j.field("steps", r.steps).field("simulated_time_s", r.sim_time).field("wall_time_s", r.wall_time);
   j.field("threads", omp_get_max_threads()).field("git_revision", git_revision());
@@ -195,6 +196,12 @@ std::string state_summary(const Scene& sc, const State& s, const StateRecord& re
       .field("limited_by", r.dt_limiter)
       .end_object();
   j.field("neighbour_list_builds", neighbour_builds);
+  // Nothing unstable is reported as a result: an unstable state has its
+  // diagnostic, unstable.xyz and last_good.xyz, and no measured blocks.
+  if (r.diag.unstable) {
+    j.end_object();
+    return j.str();
+  }
   j.begin_object("final")
       .field("mean_A_m2", ms.A)
       .field("mean_P_m", ms.P)
@@ -253,11 +260,19 @@ std::string sweep_row(const StateRecord& r, const State& s) {
   o << std::setprecision(9);
   const auto cs = summarise_consistency(r.result.final);
   const Normalised &a = r.all, &i = r.interior;
-  o << r.result.x_nominal << "," << a.x_measured << "," << a.A << "," << a.D << "," << a.P << "," << a.R << ","
-    << a.EL << "," << a.C << "," << i.A << "," << i.D << "," << i.P << "," << i.R << "," << i.EL << "," << i.C
-    << "," << r.porosity << "," << r.porosity_norm << "," << r.pore_area_norm << "," << r.tissue_area_norm
-    << "," << r.result.mass_balance    << "," << r.result.final.mean_pressure << "," << r.result.final.mean_residual << "," << cs.interior_mean
-    << "," << cs.all_mean << "," << r.result.steps << "," << r.result.sim_time << "," << r.result.wall_time << ","
+  o << r.result.x_nominal;
+  if (r.result.diag.unstable) {
+    // Nothing unstable is reported as a result: the 22 measured columns are
+    // NaN; the run columns and the diagnostic say what happened.
+    for (int k = 0; k < 22; ++k) o << ",nan";
+  } else {
+    o << "," << a.x_measured << "," << a.A << "," << a.D << "," << a.P << "," << a.R << "," << a.EL << "," << a.C
+      << "," << i.A << "," << i.D << "," << i.P << "," << i.R << "," << i.EL << "," << i.C << "," << r.porosity
+      << "," << r.porosity_norm << "," << r.pore_area_norm << "," << r.tissue_area_norm << "," << r.result.mass_balance
+      << "," << r.result.final.mean_pressure << "," << r.result.final.mean_residual << "," << cs.interior_mean << ","
+      << cs.all_mean;
+  }
+  o << "," << r.result.steps << "," << r.result.sim_time << "," << r.result.wall_time << ","
     << (r.result.equilibrium ? 1 : 0) << "," << r.result.stop_reason << "," << s.p.size() << "," << s.cells.size()
     << "," << csv_text(r.result.diag.message) << "\n";
   return o.str();

@@ -2,6 +2,7 @@
 // that blows up is marked unstable and writes no results.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -9,6 +10,7 @@
 #include "io/case_runner.hpp"
 #include "model/monitors.hpp"
 #include "model/run_state.hpp"
+#include "validation/results.hpp"
 
 using namespace drycell;
 using namespace drycell::test;
@@ -143,5 +145,18 @@ TEST(StabilityGuard, UnstableRunWritesNoResults) {
   std::stringstream j;
   j << js.rdbuf();
   EXPECT_NE(j.str().find("\"diagnostic\""), std::string::npos);
+  // No measured numbers of the blown-up state: no "final" block in the
+  // summary, and NaN in every measured column of the sweep table.
+  EXPECT_EQ(j.str().find("\"final\""), std::string::npos);
+  EXPECT_EQ(j.str().find("x_over_x0_measured"), std::string::npos);
+  validation::CaseRun cr;
+  cr.folder = (dir / "out").string();
+  validation::read_results(cr);
+  ASSERT_EQ(cr.states.size(), 1u);
+  EXPECT_EQ(cr.states[0].stop_reason, "unstable");
+  EXPECT_TRUE(std::isnan(cr.states[0].A));
+  EXPECT_TRUE(std::isnan(cr.states[0].x_measured));
+  EXPECT_TRUE(std::isnan(cr.states[0].consistency));
+  EXPECT_EQ(cr.states[0].steps, r.steps);
   fs::remove_all(dir);
 }
