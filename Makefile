@@ -3,19 +3,23 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 PROFILE ?= quick
 
-.PHONY: deps build test validate bench clean
+.PHONY: deps configure build test validate bench clean
 
 deps:
 	@./scripts/install-deps.sh
 
-build: deps
+configure: deps
 	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
+
+build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-validate: build
+# Builds only the two programs validation runs (not the tests or benchmarks).
+validate: configure
+	@cmake --build $(BUILD) -j $(JOBS) --target drycell drycell-validate
 	@./$(BUILD)/validation/drycell-validate --profile $(PROFILE) --build $(BUILD)
 
 bench: build
