@@ -33,6 +33,16 @@ StateResult run_state(Simulation& sim, double x_from, double x_to, const DryingC
   EquilibriumReport rep;
   State last_good = s;  // copied at every passing check (same sizes: no reallocation)
   bool just_resumed = resume != nullptr;
+  // A step that rebuilt the neighbour lists is followed by the guard (only
+  // the read-only stability check, so healthy runs are unchanged): a state
+  // blowing up between checks moves far and rebuilds often, and its lists
+  // grow towards n^2 pairs, so the next regular check may be hours away.
+  bool guard_now = false;
+  auto stop_unstable = [&](const Diagnostic& d) {
+    res.diag = d;
+    res.stop_reason = "unstable";
+    if (obs) obs->unstable(last_good, d);
+  };
   for (;;) {
     const long n = s.step - step0;
     if (obs && rc.checkpoint_interval > 0 && n > 0 && n % rc.checkpoint_interval == 0 && !just_resumed) {
@@ -45,6 +55,10 @@ StateResult run_state(Simulation& sim, double x_from, double x_to, const DryingC
     const double tin = s.time - start;
     apply_dryness(s, dry, x_from, x_to, tin);
     eq.allow(tin >= dry.ramp_time);
+    if (guard_now && n % rc.check_interval != 0) {
+      const Diagnostic d = check_stability(s, rc.stab);
+      if (d.unstable) { stop_unstable(d); break; }
+    }
     if (n % rc.check_interval == 0) {
       Diagnostic d = check_stability(s, rc.stab);
       if (!d.unstable && rc.dt <= 0 && dt < 1e-3 * pg.dt_first) {
@@ -56,12 +70,7 @@ StateResult run_state(Simulation& sim, double x_from, double x_to, const DryingC
         d.message = "dt_collapse at step " + std::to_string(s.step) + ": adaptive step " + std::to_string(dt) +
                     " s fell below 1e-3 of its start value";
       }
-      if (d.unstable) {
-        res.diag = d;
-        res.stop_reason = "unstable";
-        if (obs) obs->unstable(last_good, d);
-        break;
-      }
+      if (d.unstable) { stop_unstable(d); break; }
       last_good = s;
       const bool sample_now = rc.sample_interval > 0 && n % rc.sample_interval == 0;
       SystemMetrics m = measure(s, sim.neighbours(), sample_now);
@@ -78,7 +87,9 @@ StateResult run_state(Simulation& sim, double x_from, double x_to, const DryingC
       }
     }
     if (rc.snapshot_interval > 0 && n > 0 && n % rc.snapshot_interval == 0 && obs) obs->snapshot(sim);
+    const long builds = sim.neighbours().builds();
     sim.step(dt);
+    guard_now = sim.neighbours().builds() != builds;
   }
   res.dt_min = pg.dt_min;
   res.dt_max = pg.dt_max;

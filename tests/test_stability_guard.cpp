@@ -160,3 +160,30 @@ TEST(StabilityGuard, UnstableRunWritesNoResults) {
   EXPECT_EQ(cr.states[0].steps, r.steps);
   fs::remove_all(dir);
 }
+
+namespace drycell {
+namespace {
+
+// The guard also runs after every step that rebuilt the neighbour lists, not
+// only every check_interval steps: a state blowing up between checks rebuilds
+// often and its lists grow towards n^2 pairs (a paper-resolution grape tissue
+// spent many minutes in such builds before this). The cell of the test above,
+// checked only every 1,000 steps, is caught within a few steps.
+TEST(StabilityGuard, CaughtAfterARebuildBetweenChecks) {
+  Scene sc = load_scene(source_path("cases/single_cell/apple_fresh_coarse.toml"));
+  sc.run.dt = 1e-7;  // ten times the acoustic limit
+  sc.run.check_interval = 1000;
+  const auto dir = test::fresh_temp_dir("guard_after_rebuild");
+  RunOptions opt;
+  opt.out_dir = (dir / "out").string();
+  const SceneResult res = run_scene(sc, opt);
+  ASSERT_EQ(res.states.size(), 1u);
+  const auto& d = res.states[0].result.diag;
+  ASSERT_TRUE(d.unstable);
+  EXPECT_LT(d.step, 1000) << d.message;
+  EXPECT_NE(d.check, "non_finite") << "caught only once it was NaN: " << d.message;
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace drycell
