@@ -116,7 +116,9 @@ std::vector<std::pair<CaseRun, std::string>> stability_runs(const std::vector<Ca
       }
       if (r.states.empty() || r.states.front().cells < 2) continue;
       r.material = r.name.substr(0, r.name.find('_'));
-      out.push_back({r, prof.path().filename().string()});
+      // A checkpoint in the folder: the sweep is still running (or was stopped).
+      const bool running = fs::exists(r.folder + "/checkpoint.bin");
+      out.push_back({r, prof.path().filename().string() + (running ? " (unfinished)" : "")});
     }
   }
   return out;
