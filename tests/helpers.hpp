@@ -20,6 +20,9 @@
 #ifndef DRYCELL_SOURCE_DIR
 #error "DRYCELL_SOURCE_DIR must be defined by tests/CMakeLists.txt"
 #endif
+#ifndef DRYCELL_BINARY
+#error "DRYCELL_BINARY must be defined by tests/CMakeLists.txt"
+#endif
 
 namespace drycell::test {
 

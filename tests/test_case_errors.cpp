@@ -11,10 +11,6 @@
 
 #include "helpers.hpp"
 
-#ifndef DRYCELL_BINARY
-#error "DRYCELL_BINARY must be defined by tests/CMakeLists.txt"
-#endif
-
 namespace drycell {
 namespace {
 namespace fs = std::filesystem;

@@ -10,10 +10,6 @@
 #include "helpers.hpp"
 #include "validation/runner.hpp"
 
-#ifndef DRYCELL_BINARY
-#error "DRYCELL_BINARY must be defined by tests/CMakeLists.txt"
-#endif
-
 namespace drycell {
 namespace {
 namespace fs = std::filesystem;
