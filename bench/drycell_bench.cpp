@@ -19,7 +19,7 @@
 //   Step/<case>               one full Simulation::step, every effect
 //   StepWithout/<effect>      the paper tissue step with that effect removed (1 thread)
 //   Effect/<effect>           that effect's apply() alone on the paper tissue
-//                             (lists built, inside the full simulation; 1 thread)
+//                             (lists built, inside the full simulation; every thread count)
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -285,8 +285,10 @@ void register_all() {
     if (!drycell::check_effect_list(rest).empty()) continue;
     opts(benchmark::RegisterBenchmark(("StepWithout/" + e + sfx(1)).c_str(), bm_step, paper->key, rest, 1));
   }
-  for (const auto& e : all)
-    opts(benchmark::RegisterBenchmark(("Effect/" + e + sfx(1)).c_str(), bm_effect, paper->key, e, 1));
+  // Each effect alone at every thread count too: which loops scale.
+  for (int t : thread_counts)
+    for (const auto& e : all)
+      opts(benchmark::RegisterBenchmark(("Effect/" + e + sfx(t)).c_str(), bm_effect, paper->key, e, t));
 }
 
 }  // namespace

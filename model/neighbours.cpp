@@ -34,24 +34,19 @@ bool Neighbours::needs_rebuild(const State& s) const {
   return used > skin_;
 }
 
-bool Neighbours::accepts(const State& s, Family f, int i, int j) const {
-  if (i == j) return false;
+// The one family a pair (i, j) belongs to, or -1: families are disjoint, so
+// one sweep over the candidates fills every list.
+int Neighbours::family_of(const State& s, int i, int j) const {
+  if (i == j) return -1;
   const bool same = s.p.cell[i] == s.p.cell[j];
   const bool fi_ = s.p.kind[i] == Kind::Fluid, fj = s.p.kind[j] == Kind::Fluid;
-  switch (f) {
-    case Family::FluidFluid: return same && fi_ && fj;
-    case Family::FluidWall: return same && fi_ && !fj;
-    case Family::WallFluid: return same && !fi_ && fj;
-    case Family::WallWall: {
-      if (!same || fi_ || fj) return false;
-      const Cell& c = s.cells[s.p.cell[i]];
-      int d = std::abs(i - j);
-      d = std::min(d, c.wall_count - d);
-      return d >= 2;
-    }
-    case Family::CellCell: return !same && !fi_ && !fj;
-    default: return false;
-  }
+  if (!same) return (!fi_ && !fj) ? fi(Family::CellCell) : -1;
+  if (fi_) return fj ? fi(Family::FluidFluid) : fi(Family::FluidWall);
+  if (fj) return fi(Family::WallFluid);
+  const Cell& c = s.cells[s.p.cell[i]];
+  int d = std::abs(i - j);
+  d = std::min(d, c.wall_count - d);
+  return d >= 2 ? fi(Family::WallWall) : -1;
 }
 
 void Neighbours::build(const State& s) {
@@ -99,7 +94,7 @@ void Neighbours::build(const State& s) {
   std::array<double, kFamilies> cut2{};
   for (int f = 0; f < kFamilies; ++f) cut2[f] = cut[f] * cut[f];
 
-  // Two passes per family: count, then fill, both parallel over particles.
+  // Candidates: the particles of the 3 x 3 bins around i.
   auto visit = [&](int i, auto&& fn) {
     const int b = bin_of_[i], bx = b % nx, by = b / nx;
     for (int dy = -1; dy <= 1; ++dy) {
@@ -113,30 +108,43 @@ void Neighbours::build(const State& s) {
       }
     }
   };
+  // Two sweeps over the candidates, parallel over particles: count every
+  // family's partners of i, then fill them; a family not wanted has cut2 = 0.
   for (int f = 0; f < kFamilies; ++f) {
+    if (req_.wanted[f]) off_[f].assign(n + 1, 0);
+    else off_[f].clear(), idx_[f].clear(), cut2[f] = -1;
+  }
+  auto partners = [&](int i, auto&& keep) {
+    const double xi = s.p.x(0, i), yi = s.p.x(1, i);
+    visit(i, [&](int j) {
+      const double dx = xi - s.p.x(0, j), dy = yi - s.p.x(1, j);
+      const double r2 = dx * dx + dy * dy;
+      if (r2 >= cmax * cmax) return;
+      const int f = family_of(s, i, j);
+      if (f >= 0 && r2 < cut2[f]) keep(f, j);
+    });
+  };
+#pragma omp parallel for schedule(static) if (n > 2000)
+  for (int i = 0; i < n; ++i) {
+    std::array<int, kFamilies> cnt{};
+    partners(i, [&](int f, int) { ++cnt[f]; });
+    for (int f = 0; f < kFamilies; ++f)
+      if (req_.wanted[f]) off_[f][i + 1] = cnt[f];
+  }
+  for (int f = 0; f < kFamilies; ++f) {
+    if (!req_.wanted[f]) continue;
     auto& off = off_[f];
-    auto& idx = idx_[f];
-    if (!req_.wanted[f]) { off.clear(); idx.clear(); continue; }
-    const Family fam = static_cast<Family>(f);
-    off.assign(n + 1, 0);
-#pragma omp parallel for schedule(static) if (n > 2000)
-    for (int i = 0; i < n; ++i) {
-      int cnt = 0;
-      visit(i, [&](int j) {
-        if ((s.p.x.col(i) - s.p.x.col(j)).squaredNorm() < cut2[f] && accepts(s, fam, i, j)) ++cnt;
-      });
-      off[i + 1] = cnt;
-    }
     for (int i = 0; i < n; ++i) off[i + 1] += off[i];
-    idx.resize(off[n]);
+    idx_[f].resize(off[n]);
+  }
 #pragma omp parallel for schedule(static) if (n > 2000)
-    for (int i = 0; i < n; ++i) {
-      int w = off[i];
-      visit(i, [&](int j) {
-        if ((s.p.x.col(i) - s.p.x.col(j)).squaredNorm() < cut2[f] && accepts(s, fam, i, j)) idx[w++] = j;
-      });
-      std::sort(idx.begin() + off[i], idx.begin() + off[i + 1]);
-    }
+  for (int i = 0; i < n; ++i) {
+    std::array<int, kFamilies> w{};
+    for (int f = 0; f < kFamilies; ++f)
+      if (req_.wanted[f]) w[f] = off_[f][i];
+    partners(i, [&](int f, int j) { idx_[f][w[f]++] = j; });
+    for (int f = 0; f < kFamilies; ++f)
+      if (req_.wanted[f]) std::sort(idx_[f].begin() + off_[f][i], idx_[f].begin() + off_[f][i + 1]);
   }
   x_built_ = s.p.x;
   built_h_ = s.h;
@@ -158,9 +166,11 @@ void Neighbours::update_sph_pairs(const State& s) {
 #pragma omp parallel for schedule(static) if (n > 2000)
   for (int i = 0; i < n; ++i) {
     int w = off[i];
+    const double xi = s.p.x(0, i), yi = s.p.x(1, i);
     for (int q = off[i]; q < off[i + 1]; ++q) {
       const int j = idx[q];
-      const double r2 = (s.p.x.col(i) - s.p.x.col(j)).squaredNorm();
+      const double dx = xi - s.p.x(0, j), dy = yi - s.p.x(1, j);
+      const double r2 = dx * dx + dy * dy;
       if (r2 >= cut2) continue;
       sph_j_[w] = j;
       sph_F_[w] = grad(std::sqrt(r2));

@@ -55,7 +55,7 @@ class Neighbours {
 
  private:
   static int fi(Family f) { return static_cast<int>(f); }
-  bool accepts(const State& s, Family f, int i, int j) const;
+  int family_of(const State& s, int i, int j) const;
   NeighbourRequest req_;
   double skin_ = 0;
   double built_h_ = 0;

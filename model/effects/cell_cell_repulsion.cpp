@@ -10,7 +10,7 @@ class CellCellRepulsion final : public Effect {
   std::string_view name() const override { return "cell_cell_repulsion"; }
   void request(NeighbourRequest& req, const State& s) const override { req.want(Family::CellCell, s.c.r0_cc); }
   LjBand band(const State& s) const { return {s.c.f0_rc, s.c.r0_cc, 0.0, s.c.r0_cc}; }
-  void apply(State& s, const Neighbours& nb, double) override { lj_gather(s, nb, Family::CellCell, band(s)); }
+  void apply(State& s, const Neighbours& nb, double) override { lj_gather(s, nb, {Family::CellCell}, band(s)); }
   std::optional<double> energy(const State& s, const Neighbours& nb) const override {
     return lj_energy(s, nb, Family::CellCell, band(s));
   }

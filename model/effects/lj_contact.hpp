@@ -4,6 +4,7 @@
 // band is (0, r0) for repulsion and (r0, range r0) for attraction.
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 
 #include "../lennard_jones.hpp"
@@ -45,23 +46,31 @@ inline double band_energy(double r, const LjBand& b) {
   return sum * half;
 }
 
-inline void lj_gather(State& s, const Neighbours& nb, Family fam, const LjBand& band) {
+// Forces of one or more families in one parallel region (one barrier, not
+// one per family). Each family is its own loop over the particles, in the
+// order given; a static schedule gives every thread the same particles in
+// each loop, so no barrier is needed between them (nowait) and f_i gets the
+// same sums in the same order as with one region per family.
+inline void lj_gather(State& s, const Neighbours& nb, std::initializer_list<Family> fams, const LjBand& band) {
   auto& p = s.p;
   const int n = p.size();
   const double lo2 = band.lo * band.lo, hi2 = band.hi * band.hi;
-#pragma omp parallel for schedule(static) if (n > 2000)
-  for (int i = 0; i < n; ++i) {
-    const int* b = nb.begin(fam, i);
-    const int* e = nb.end(fam, i);
-    if (b == e) continue;
-    Eigen::Vector2d F = Eigen::Vector2d::Zero();
-    for (const int* q = b; q != e; ++q) {
-      const Eigen::Vector2d dx = p.x.col(i) - p.x.col(*q);
-      const double r2 = dx.squaredNorm();
-      if (r2 >= hi2 || r2 < lo2) continue;
-      F += band_f_over_r(r2, band) * dx;
+#pragma omp parallel if (n > 2000)
+  for (const Family fam : fams) {
+#pragma omp for schedule(static) nowait
+    for (int i = 0; i < n; ++i) {
+      const int* b = nb.begin(fam, i);
+      const int* e = nb.end(fam, i);
+      if (b == e) continue;
+      Eigen::Vector2d F = Eigen::Vector2d::Zero();
+      for (const int* q = b; q != e; ++q) {
+        const Eigen::Vector2d dx = p.x.col(i) - p.x.col(*q);
+        const double r2 = dx.squaredNorm();
+        if (r2 >= hi2 || r2 < lo2) continue;
+        F += band_f_over_r(r2, band) * dx;
+      }
+      p.f.col(i) += F;
     }
-    p.f.col(i) += F;
   }
 }
 

@@ -15,7 +15,10 @@ class OsmoticMassTransfer final : public Effect {
   std::string_view name() const override { return "osmotic_mass_transfer"; }
   void apply(State& s, const Neighbours&, double) override {
     auto& p = s.p;
-    for (const Cell& c : s.cells) {
+    const int nc = static_cast<int>(s.cells.size());
+#pragma omp parallel for schedule(static) if (nc > 4)
+    for (int ci = 0; ci < nc; ++ci) {
+      const Cell& c = s.cells[ci];
       const double k = cylinder_surface(c) * s.mat.L_p / c.fluid_count;
       for (int i = c.fluid_begin; i < c.fluid_begin + c.fluid_count; ++i) {
         const double dm = -k * p.rho[i] * (p.pressure[i] + c.Pi);

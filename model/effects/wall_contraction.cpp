@@ -1,6 +1,7 @@
 // Wall contraction during drying (paper eq. A.8): a spring along each element
 // pulling it to L'0 [1 - (a/b)(1 - X/X0)], L'0 its fresh equilibrium length.
 // It acts only in dried states (X/X0 < 1), when L'0 is known.
+#include <algorithm>
 #include <cmath>
 
 #include "effects.hpp"
@@ -18,6 +19,8 @@ class WallContraction final : public Effect {
   void apply(State& s, const Neighbours&, double) override {
     const double k = s.c.k_wc;
     const int nc = static_cast<int>(s.cells.size());
+    // Fresh tissue: nothing contracts, so no parallel region (and barrier).
+    if (std::none_of(s.cells.begin(), s.cells.end(), [](const Cell& c) { return c.x_over_x0 < 1.0; })) return;
 #pragma omp parallel for schedule(static) if (nc > 4)
     for (int ci = 0; ci < nc; ++ci) {
       const Cell& c = s.cells[ci];

@@ -15,7 +15,10 @@ class WallDrying final : public Effect {
     const double phi = s.mat.wall_dry_fraction;
     for (const Cell& c : s.cells) {
       const double m = c.wall_mass_fresh * (phi + (1.0 - phi) * c.x_over_x0);
-      for (int e = 0; e < c.wall_count; ++e) s.p.mass[c.wall_begin + e] = m;
+      // Written only when it changes (ramps): a serial write every step would
+      // pull every wall particle's cache line to this core.
+      for (int e = 0; e < c.wall_count; ++e)
+        if (s.p.mass[c.wall_begin + e] != m) s.p.mass[c.wall_begin + e] = m;
     }
   }
 };

@@ -18,8 +18,7 @@ class WallFluidAttraction final : public Effect {
     return {s.c.f0_a, s.c.r0_wf, s.c.r0_wf, s.mat.attraction_range * s.c.r0_wf, true};
   }
   void apply(State& s, const Neighbours& nb, double) override {
-    lj_gather(s, nb, Family::FluidWall, band(s));
-    lj_gather(s, nb, Family::WallFluid, band(s));
+    lj_gather(s, nb, {Family::FluidWall, Family::WallFluid}, band(s));
   }
   std::optional<double> energy(const State& s, const Neighbours& nb) const override {
     return lj_energy(s, nb, Family::FluidWall, band(s));

@@ -14,8 +14,7 @@ class WallFluidRepulsion final : public Effect {
   }
   LjBand band(const State& s) const { return {s.c.f0_rf, s.c.r0_wf, 0.0, s.c.r0_wf}; }
   void apply(State& s, const Neighbours& nb, double) override {
-    lj_gather(s, nb, Family::FluidWall, band(s));
-    lj_gather(s, nb, Family::WallFluid, band(s));
+    lj_gather(s, nb, {Family::FluidWall, Family::WallFluid}, band(s));
   }
   std::optional<double> energy(const State& s, const Neighbours& nb) const override {
     return lj_energy(s, nb, Family::FluidWall, band(s));

@@ -10,7 +10,7 @@ class WallWallRepulsion final : public Effect {
   std::string_view name() const override { return "wall_wall_repulsion"; }
   void request(NeighbourRequest& req, const State& s) const override { req.want(Family::WallWall, s.c.r0_ww); }
   LjBand band(const State& s) const { return {s.c.f0_rw, s.c.r0_ww, 0.0, s.c.r0_ww}; }
-  void apply(State& s, const Neighbours& nb, double) override { lj_gather(s, nb, Family::WallWall, band(s)); }
+  void apply(State& s, const Neighbours& nb, double) override { lj_gather(s, nb, {Family::WallWall}, band(s)); }
   std::optional<double> energy(const State& s, const Neighbours& nb) const override {
     return lj_energy(s, nb, Family::WallWall, band(s));
   }
