@@ -112,7 +112,7 @@ void Neighbours::build(const State& s) {
   // family's partners of i, then fill them; a family not wanted has cut2 = 0.
   for (int f = 0; f < kFamilies; ++f) {
     if (req_.wanted[f]) off_[f].assign(n + 1, 0);
-    else off_[f].clear(), idx_[f].clear(), cut2[f] = -1;
+    else off_[f].clear(), idx_[f].clear(), own_[f].clear(), cut2[f] = -1;
   }
   auto partners = [&](int i, auto&& keep) {
     const double xi = s.p.x(0, i), yi = s.p.x(1, i);
@@ -134,7 +134,12 @@ void Neighbours::build(const State& s) {
   for (int f = 0; f < kFamilies; ++f) {
     if (!req_.wanted[f]) continue;
     auto& off = off_[f];
-    for (int i = 0; i < n; ++i) off[i + 1] += off[i];
+    auto& own = own_[f];
+    own.clear();
+    for (int i = 0; i < n; ++i) {
+      if (off[i + 1] > 0) own.push_back(i);
+      off[i + 1] += off[i];
+    }
     idx_[f].resize(off[n]);
   }
 #pragma omp parallel for schedule(static) if (n > 2000)

@@ -40,6 +40,10 @@ class Neighbours {
   const int* begin(Family f, int i) const { return &idx_[fi(f)][off_[fi(f)][i]]; }
   const int* end(Family f, int i) const { return &idx_[fi(f)][off_[fi(f)][i + 1]]; }
   bool has(Family f) const { return req_.wanted[fi(f)]; }
+  // The particles with at least one partner in a family, ascending: force
+  // loops of the sparse families (walls, fluid next to a wall) run over these
+  // instead of over every particle.
+  const std::vector<int>& owners(Family f) const { return own_[fi(f)]; }
   double cutoff(Family f) const { return req_.cutoff[fi(f)]; }
   long builds() const { return builds_; }
   long pair_count(Family f) const { return has(f) ? static_cast<long>(idx_[fi(f)].size()) : 0; }
@@ -60,7 +64,7 @@ class Neighbours {
   double skin_ = 0;
   double built_h_ = 0;
   Eigen::Matrix2Xd x_built_;
-  std::array<std::vector<int>, kFamilies> off_, idx_;
+  std::array<std::vector<int>, kFamilies> off_, idx_, own_;
   // Cell-linked list scratch, kept between builds to avoid reallocation.
   std::vector<int> bin_start_, bin_items_, bin_of_;
   // SPH pair table, laid out like the FluidFluid lists (same offsets).

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <initializer_list>
+#include <vector>
 #include <limits>
 
 #include "../lennard_jones.hpp"
@@ -46,25 +47,24 @@ inline double band_energy(double r, const LjBand& b) {
   return sum * half;
 }
 
-// Forces of one or more families in one parallel region (one barrier, not
-// one per family). Each family is its own loop over the particles, in the
-// order given; a static schedule gives every thread the same particles in
-// each loop, so no barrier is needed between them (nowait) and f_i gets the
-// same sums in the same order as with one region per family.
+// Forces of one or more families in one parallel region, each family a loop
+// over the particles that have partners in it (its owners), in the order
+// given: f_i gets the same sums in the same order as with one region per family.
 inline void lj_gather(State& s, const Neighbours& nb, std::initializer_list<Family> fams, const LjBand& band) {
   auto& p = s.p;
-  const int n = p.size();
   const double lo2 = band.lo * band.lo, hi2 = band.hi * band.hi;
-#pragma omp parallel if (n > 2000)
+  int work = 0;
+  for (const Family fam : fams) work += static_cast<int>(nb.owners(fam).size());
+#pragma omp parallel if (work > 1000)
   for (const Family fam : fams) {
-#pragma omp for schedule(static) nowait
-    for (int i = 0; i < n; ++i) {
-      const int* b = nb.begin(fam, i);
-      const int* e = nb.end(fam, i);
-      if (b == e) continue;
+    const std::vector<int>& own = nb.owners(fam);
+    const int m = static_cast<int>(own.size());
+#pragma omp for schedule(static)
+    for (int q = 0; q < m; ++q) {
+      const int i = own[q];
       Eigen::Vector2d F = Eigen::Vector2d::Zero();
-      for (const int* q = b; q != e; ++q) {
-        const Eigen::Vector2d dx = p.x.col(i) - p.x.col(*q);
+      for (const int* j = nb.begin(fam, i); j != nb.end(fam, i); ++j) {
+        const Eigen::Vector2d dx = p.x.col(i) - p.x.col(*j);
         const double r2 = dx.squaredNorm();
         if (r2 >= hi2 || r2 < lo2) continue;
         F += band_f_over_r(r2, band) * dx;

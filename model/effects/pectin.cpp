@@ -19,9 +19,10 @@ class Pectin final : public Effect {
     // scatter did (same sums, any thread count).
     index_bonds(s);
     const double k = s.c.k_pectin;
-    const int n = s.p.size();
-#pragma omp parallel for schedule(static) if (n > 2000)
-    for (int i = 0; i < n; ++i)
+    const int nb = static_cast<int>(bonded_.size());
+#pragma omp parallel for schedule(static) if (nb > 1000)
+    for (int t = 0; t < nb; ++t) {
+      const int i = bonded_[t];
       for (int q = first_[i]; q < first_[i + 1]; ++q) {
         const PectinBond& b = s.pectin[bond_[q]];
         const Eigen::Vector2d d = s.p.x.col(b.k) - s.p.x.col(b.m);
@@ -30,6 +31,7 @@ class Pectin final : public Effect {
         if (i == b.k) s.p.f.col(i) += F;
         else s.p.f.col(i) -= F;
       }
+    }
   }
   std::optional<double> energy(const State& s, const Neighbours&) const override {
     double E = 0;
@@ -55,7 +57,11 @@ class Pectin final : public Effect {
     if (static_cast<int>(first_.size()) == n + 1 && bond_.size() == 2 * s.pectin.size()) return;
     first_.assign(n + 1, 0);
     for (const PectinBond& b : s.pectin) ++first_[b.k + 1], ++first_[b.m + 1];
-    for (int i = 0; i < n; ++i) first_[i + 1] += first_[i];
+    bonded_.clear();
+    for (int i = 0; i < n; ++i) {
+      if (first_[i + 1] > 0) bonded_.push_back(i);
+      first_[i + 1] += first_[i];
+    }
     bond_.resize(2 * s.pectin.size());
     std::vector<int> fill(first_.begin(), first_.end() - 1);
     for (int q = 0; q < static_cast<int>(s.pectin.size()); ++q) {
@@ -63,7 +69,7 @@ class Pectin final : public Effect {
       bond_[fill[s.pectin[q].m]++] = q;
     }
   }
-  std::vector<int> first_, bond_;
+  std::vector<int> first_, bond_, bonded_;  // bonded_: particles with a bond, ascending
 };
 
 }  // namespace
