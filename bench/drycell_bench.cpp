@@ -18,6 +18,7 @@
 //   TissuePass/<case>         compute_rates with only pectin + cell_cell_repulsion
 //   Step/<case>               one full Simulation::step, every effect
 //   StepWithout/<effect>      the paper tissue step with that effect removed (1 thread)
+//   Ceiling/parallel_compute  an ideal parallel loop: the machine's own speed-up limit
 //   Effect/<effect>           that effect's apply() alone on the paper tissue
 //                             (lists built, inside the full simulation; every thread count)
 #include <benchmark/benchmark.h>
@@ -231,6 +232,28 @@ void bm_effect(benchmark::State& st, std::string key, std::string effect, int th
   });
 }
 
+// The machine's own limit: a loop with no shared data and no dependence
+// between iterations, about as long per call as the paper tissue step. Its
+// speed-up over 1 thread is the most any step can reach on this machine (on
+// the development VM it is 1.87x, not 2: vCPU scheduling, clock, barriers),
+// so the step's speed-up is read against it.
+void bm_ceiling(benchmark::State& st, int threads) {
+  Threads scope(threads);
+  constexpr int kItems = 1 << 15;
+  std::vector<double> a(kItems, 1.0);
+  for (auto _ : st) {
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < kItems; ++i) {
+      double x = a[i];
+      for (int k = 0; k < 8; ++k) x = std::sqrt(x + 1.0);
+      a[i] = 0.5 * x;
+    }
+    benchmark::DoNotOptimize(a.data());
+    benchmark::ClobberMemory();
+  }
+  counters(st, kItems);
+}
+
 // Effect lists are known only after the case files are read; a case that
 // does not load is still registered and then reported as skipped.
 std::vector<std::string> listed(const std::string& file) {
@@ -250,6 +273,9 @@ void register_all() {
   auto sfx = [](int t) { return "/threads:" + std::to_string(t); };
   std::vector<int> thread_counts = {1, 2};
   if (omp_get_max_threads() > 2) thread_counts.push_back(omp_get_max_threads());
+
+  for (int t : thread_counts)
+    opts(benchmark::RegisterBenchmark(("Ceiling/parallel_compute" + sfx(t)).c_str(), bm_ceiling, t));
 
   std::vector<CaseSpec> present;
   for (const auto& c : cases()) {

@@ -71,10 +71,13 @@ set style data histograms
 set style histogram clustered gap 1
 set style fill solid 0.85 border -1
 set xtics rotate by -25 left nomirror
-set yrange [0:*]
+ratemax = real(system(sprintf("awk -F'\t' 'NR > 1 && $1 != \"ceiling_parallel_compute\" { for (k = 3; k <= NF; k += 2) if ($k + 0 > m) m = $k + 0 } END { print m / 1e6 + 0 }' '%s' 2>/dev/null", su)))
+set yrange [0:(ratemax > 0 ? 1.4 * ratemax : 10)]  # room for the key above the bars
 if (ncase > 0) {
-  plot su using ($3/1e6):xticlabels(1) title "1 thread" lc rgb "#7f7f7f", \
-       '' using ($5/1e6) title "2 threads" lc rgb "#1f77b4", \
+  # The ceiling loop's rate is not particle-steps: its bars only on the right.
+  rate(c) = (strcol(1) eq 'ceiling_parallel_compute') ? NaN : column(c) / 1e6
+  plot su using (rate(3)):xticlabels(1) title "1 thread" lc rgb "#7f7f7f", \
+       '' using (rate(5)) title "2 threads" lc rgb "#1f77b4", \
        7.5 with lines dt 2 lc rgb "#d62728" lw 2 title "target 7.5 M (paper tissue, 2 threads)"
   set title "speed-up over 1 thread"
   set ylabel "speed-up"

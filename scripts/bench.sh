@@ -190,9 +190,12 @@ fi
 awk -F'\t' '
   $1 == "Step/apple_dense_paper/threads:1" { r1 = $3 }
   $1 == "Step/apple_dense_paper/threads:2" { r2 = $3 }
+  $1 == "Ceiling/parallel_compute/threads:1" { c1 = $3 }
+  $1 == "Ceiling/parallel_compute/threads:2" { c2 = $3 }
   END {
     if (r2 > 0) printf "target: paper tissue, every effect, 2 threads: %.2f M particle-steps/s (target >= 7.5 M): %s\n", r2 / 1e6, (r2 >= 7.5e6 ? "met" : "NOT met")
     if (r1 > 0 && r2 > 0) printf "target: speed-up 1 -> 2 threads: %.2fx (target >= 1.8x): %s\n", r2 / r1, (r2 / r1 >= 1.8 ? "met" : "NOT met")
+    if (c1 > 0 && c2 > 0) printf "machine ceiling: an ideal parallel loop speeds up %.2fx from 1 to 2 threads here%s\n", c2 / c1, (r1 > 0 && r2 > 0) ? sprintf("; the step reaches %.0f %% of it", 100 * (r2 / r1 - 1) / (c2 / c1 - 1)) : ""
   }' "$OUT/now.tsv"
 
 # ---------------------------------------------------------------- figure data
@@ -217,10 +220,11 @@ awk -F'\t' -v OFS='\t' '
       printf "%s\t%s\t%s\t%s\t%s\t%s\t%d\n", e, c, iso, (c != "nan" && st > 0) ? 100 * c / st : "nan", (iso != "nan" && st > 0) ? 100 * iso / st : "nan", st, t
     }
   }' "$OUT/now.tsv" | { read -r h; echo "$h"; sort -t$'\t' -k3,3gr; } > "$OUT/effect_cost.tsv"
-# Thread speed-up of every Step case: rate at N threads over the rate at 1.
+# Thread speed-up of every Step case, and of the machine ceiling (an ideal
+# parallel loop): rate at N threads over the rate at 1.
 awk -F'\t' -v OFS='\t' '
-  $1 ~ /^Step\/.*\/threads:[0-9]+$/ {
-    c = $1; sub(/^Step\//, "", c); t = c; sub(/\/threads:.*/, "", c); sub(/.*threads:/, "", t)
+  $1 ~ /^(Step|Ceiling)\/.*\/threads:[0-9]+$/ {
+    c = $1; sub(/^Step\//, "", c); sub(/^Ceiling\//, "ceiling_", c); t = c; sub(/\/threads:.*/, "", c); sub(/.*threads:/, "", t)
     if (!(c in seen)) { seen[c] = 1; order[++n] = c }
     rate[c, t] = $3; part[c] = $7; if (t + 0 > tmax) tmax = t + 0
   }
