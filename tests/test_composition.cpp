@@ -3,6 +3,10 @@
 // no trace in the rates. The registry rejects bad lists.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
+#include <vector>
+
 #include "helpers.hpp"
 #include "model/registry.hpp"
 
@@ -124,6 +128,58 @@ TEST(Composition, SmoothingLengthOnASetUpState) {
   sim.compute_rates(2e-9);
   EXPECT_NEAR(sim.state().h, sim.state().c.h0, 1e-12 * sim.state().c.h0)
       << "build_state leaves D_setup = " << sim.state().D_setup;
+}
+
+// The cell-list search in one sweep for every family must find exactly the
+// pairs a brute-force search over all pairs finds (cut-off plus the skin), in
+// ascending order, and owners() must be the particles with partners.
+TEST(Neighbours, EveryFamilyMatchesABruteForceSearch) {
+  State s = test::make_state(test::apple(), 6, {2, 1});
+  test::perturb(s, 11, 0.1 * s.c.x0, 0.0);
+  const double skin_factor = 0.3;
+  Simulation sim(s, {"continuity", "equation_of_state", "pressure_force", "wall_stiffness", "wall_fluid_repulsion",
+                     "wall_fluid_attraction", "wall_wall_repulsion", "cell_cell_repulsion", "pectin"},
+                 skin_factor);
+  const State& st = sim.state();
+  const Neighbours& nb = sim.neighbours();
+  const int n = st.p.size();
+  for (Family f : {Family::FluidFluid, Family::FluidWall, Family::WallFluid, Family::WallWall, Family::CellCell}) {
+    ASSERT_TRUE(nb.has(f)) << static_cast<int>(f);
+    double cut = nb.cutoff(f);
+    if (f == Family::FluidFluid) cut = std::max(cut, 2.0 * st.h);
+    cut += skin_factor * st.c.h0;
+    std::vector<int> owners;
+    long pairs = 0;
+    for (int i = 0; i < n; ++i) {
+      std::vector<int> want;
+      for (int j = 0; j < n; ++j) {
+        if (i == j || (st.p.x.col(i) - st.p.x.col(j)).norm() >= cut) continue;
+        const bool same = st.p.cell[i] == st.p.cell[j], fi = st.p.is_fluid(i), fj = st.p.is_fluid(j);
+        bool in = false;
+        switch (f) {
+          case Family::FluidFluid: in = same && fi && fj; break;
+          case Family::FluidWall: in = same && fi && !fj; break;
+          case Family::WallFluid: in = same && !fi && fj; break;
+          case Family::WallWall: {
+            const int w = st.cells[st.p.cell[i]].wall_count;
+            const int d = std::abs(i - j);
+            in = same && !fi && !fj && std::min(d, w - d) >= 2;
+            break;
+          }
+          case Family::CellCell: in = !same && !fi && !fj; break;
+          default: break;
+        }
+        if (in) want.push_back(j);
+      }
+      const std::vector<int> got(nb.begin(f, i), nb.end(f, i));
+      EXPECT_EQ(got, want) << "family " << static_cast<int>(f) << ", particle " << i;
+      if (!want.empty()) owners.push_back(i);
+      pairs += static_cast<long>(want.size());
+    }
+    // Non-bonded wall pairs come within range only when a wall folds.
+    if (f != Family::WallWall) EXPECT_GT(pairs, 0) << static_cast<int>(f);
+    EXPECT_EQ(nb.owners(f), owners) << static_cast<int>(f);
+  }
 }
 
 }  // namespace
