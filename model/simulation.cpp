@@ -44,9 +44,13 @@ void Simulation::compute_rates(double dt) {
   // (eq. A.14 in closed form, decision D3), the lists are checked and the
   // SPH kernel values of this step are evaluated.
   auto settle = [&] {
-#pragma omp parallel for schedule(static) if (n > 2000)
-    for (int i = 0; i < n; ++i)
-      if (p.is_fluid(i)) p.rho[i] = p.rho2d[i] / s_.cells[p.cell[i]].Z;
+    const int nc = static_cast<int>(s_.cells.size());
+#pragma omp parallel for schedule(static) if (n > 2000 && nc > 4)
+    for (int k = 0; k < nc; ++k) {
+      const Cell& c = s_.cells[k];
+      const double Z = c.Z;  // divided, not multiplied by 1/Z: the same values as ever
+      for (int i = c.fluid_begin; i < c.fluid_begin + c.fluid_count; ++i) p.rho[i] = p.rho2d[i] / Z;
+    }
     if (nb_.needs_rebuild(s_))
       nb_.build(s_);  // also evaluates the SPH pair kernels
     else

@@ -53,24 +53,29 @@ inline double band_energy(double r, const LjBand& b) {
 inline void lj_gather(State& s, const Neighbours& nb, std::initializer_list<Family> fams, const LjBand& band) {
   auto& p = s.p;
   const double lo2 = band.lo * band.lo, hi2 = band.hi * band.hi;
+  auto gather = [&](Family fam, int i) {
+    Eigen::Vector2d F = Eigen::Vector2d::Zero();
+    for (const int* j = nb.begin(fam, i); j != nb.end(fam, i); ++j) {
+      const Eigen::Vector2d dx = p.x.col(i) - p.x.col(*j);
+      const double r2 = dx.squaredNorm();
+      if (r2 >= hi2 || r2 < lo2) continue;
+      F += band_f_over_r(r2, band) * dx;
+    }
+    p.f.col(i) += F;
+  };
   int work = 0;
   for (const Family fam : fams) work += static_cast<int>(nb.owners(fam).size());
-#pragma omp parallel if (work > 1000)
+  if (work <= 1000) {  // a single cell: no OpenMP constructs at all (their cost shows there)
+    for (const Family fam : fams)
+      for (const int i : nb.owners(fam)) gather(fam, i);
+    return;
+  }
+#pragma omp parallel
   for (const Family fam : fams) {
     const std::vector<int>& own = nb.owners(fam);
     const int m = static_cast<int>(own.size());
 #pragma omp for schedule(static)
-    for (int q = 0; q < m; ++q) {
-      const int i = own[q];
-      Eigen::Vector2d F = Eigen::Vector2d::Zero();
-      for (const int* j = nb.begin(fam, i); j != nb.end(fam, i); ++j) {
-        const Eigen::Vector2d dx = p.x.col(i) - p.x.col(*j);
-        const double r2 = dx.squaredNorm();
-        if (r2 >= hi2 || r2 < lo2) continue;
-        F += band_f_over_r(r2, band) * dx;
-      }
-      p.f.col(i) += F;
-    }
+    for (int q = 0; q < m; ++q) gather(fam, own[q]);
   }
 }
 
