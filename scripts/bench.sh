@@ -207,7 +207,9 @@ awk -F'\t' -v OFS='\t' '
     print "effect", "cost_us", "isolated_us", "cost_pct", "isolated_pct", "step_us", "threads"
     for (n in us) {
       e = n; sub(/\/threads:[0-9]+$/, "", e)
-      if (e ~ /^Effect\//) eff[substr(e, 8)] = substr(n, length(e) + 1)
+      # Effect/* runs at every thread count; the breakdown is the 1-thread one
+      # (StepWithout/* runs only there).
+      if (e ~ /^Effect\// && substr(n, length(e) + 1) == "/threads:1") eff[substr(e, 8)] = "/threads:1"
       if (e ~ /^StepWithout\//) eff[substr(e, 13)] = substr(n, length(e) + 1)
     }
     for (e in eff) {
