@@ -235,7 +235,7 @@ void bm_effect(benchmark::State& st, std::string key, std::string effect, int th
 // The machine's own limit: a loop with no shared data and no dependence
 // between iterations, about as long per call as the paper tissue step. Its
 // speed-up over 1 thread is the most any step can reach on this machine (on
-// the development VM it is 1.87x, not 2: vCPU scheduling, clock, barriers),
+// the development VM 1.80-1.87x, not 2: vCPU scheduling, clock, barriers),
 // so the step's speed-up is read against it.
 void bm_ceiling(benchmark::State& st, int threads) {
   Threads scope(threads);

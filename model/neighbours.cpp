@@ -109,17 +109,25 @@ void Neighbours::build(const State& s) {
     }
   };
   // Two sweeps over the candidates, parallel over particles: count every
-  // family's partners of i, then fill them; a family not wanted has cut2 = 0.
+  // family's partners of i, then fill them. A family not wanted gets
+  // cut2 = -1, so no pair is ever kept for it.
   for (int f = 0; f < kFamilies; ++f) {
-    if (req_.wanted[f]) off_[f].assign(n + 1, 0);
-    else off_[f].clear(), idx_[f].clear(), own_[f].clear(), cut2[f] = -1;
+    if (req_.wanted[f]) {
+      off_[f].assign(n + 1, 0);
+    } else {
+      off_[f].clear();
+      idx_[f].clear();
+      own_[f].clear();
+      cut2[f] = -1;
+    }
   }
+  const double cmax2 = cmax * cmax;  // beyond every family's cut-off
   auto partners = [&](int i, auto&& keep) {
     const double xi = s.p.x(0, i), yi = s.p.x(1, i);
     visit(i, [&](int j) {
       const double dx = xi - s.p.x(0, j), dy = yi - s.p.x(1, j);
       const double r2 = dx * dx + dy * dy;
-      if (r2 >= cmax * cmax) return;
+      if (r2 >= cmax2) return;
       const int f = family_of(s, i, j);
       if (f >= 0 && r2 < cut2[f]) keep(f, j);
     });
