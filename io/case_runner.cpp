@@ -44,7 +44,8 @@ class SeriesObserver final : public RunObserver {
     }
     rows_ << "step,time_s,dt_s,x_over_x0_target,mean_A_m2,mean_P_m,mean_D_m,mean_R,mean_EL,mean_C,"
              "mean_pressure_Pa,pressure_residual,fluid_mass_kg,kinetic_energy_J,v_rms_m_s,"
-             "consistency_interior,consistency_all,eq_distance\n";
+             "consistency_interior,consistency_all,eq_distance,eq_pressure,eq_mass,eq_area,eq_speed,"
+             "eq_pressure_cell,eq_area_cell\n";
   }
   void sample(const Simulation& sim, const SystemMetrics& m, const EquilibriumReport& eq, double dt) override {
     const State& s = sim.state();
@@ -58,7 +59,8 @@ class SeriesObserver final : public RunObserver {
     rows_ << s.step << "," << s.time << "," << dt << "," << s.cells[0].x_over_x0 << "," << ms.A << "," << ms.P
           << "," << ms.D << "," << ms.R << "," << ms.EL << "," << ms.C << "," << m.mean_pressure << ","
           << m.mean_residual << "," << m.fluid_mass << "," << m.kinetic_energy << "," << m.v_rms << ","
-          << (ni ? ci / ni : NAN) << "," << ca / m.cells.size() << "," << eq.distance << "\n";
+          << (ni ? ci / ni : NAN) << "," << ca / m.cells.size() << "," << eq.distance << "," << eq.pressure << ","
+          << eq.mass << "," << eq.area << "," << eq.speed << "," << eq.pressure_cell << "," << eq.area_cell << "\n";
   }
   void progress(const Simulation& sim, double distance) override {
     if (opt_.progress) opt_.progress(x_, sim.state().step, sim.state().time, distance);
@@ -179,6 +181,8 @@ std::string state_summary(const Scene& sc, const State& s, const StateRecord& re
       .field("area", r.eq.area)
       .field("speed", r.eq.speed)
       .field("max", r.eq.distance)
+      .field("pressure_cell", r.eq.pressure_cell)
+      .field("area_cell", r.eq.area_cell)
       .field("fluid_drift_m_s", r.eq.fluid_drift)
       .end_object();
   j.begin_object("equilibrium_criteria")

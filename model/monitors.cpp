@@ -10,7 +10,8 @@ namespace drycell {
 std::vector<double> EquilibriumDetector::save() const {
   std::vector<double> v = {double(have_start_), double(have_prev_), double(allowed_), t_prev_, M_prev_, sumM_,
                            double(nsum_), double(passed_), last_.pressure, last_.mass, last_.area, last_.speed,
-                           last_.fluid_drift, last_.distance};
+                           last_.fluid_drift, last_.distance, double(last_.pressure_cell),
+                           double(last_.area_cell)};
   auto put = [&](const std::vector<double>& a) { v.push_back(double(a.size())), v.insert(v.end(), a.begin(), a.end()); };
   put(A_prev_), put(P_prev_), put(sumA_), put(sumP_);
   put(std::vector<double>(x_prev_.data(), x_prev_.data() + x_prev_.size()));
@@ -28,6 +29,7 @@ void EquilibriumDetector::load(const std::vector<double>& v) {
   nsum_ = static_cast<int>(next()), passed_ = static_cast<int>(next());
   last_.pressure = next(), last_.mass = next(), last_.area = next(), last_.speed = next();
   last_.fluid_drift = next(), last_.distance = next();
+  last_.pressure_cell = static_cast<int>(next()), last_.area_cell = static_cast<int>(next());
   auto get = [&](std::vector<double>& a) {
     a.resize(static_cast<size_t>(next()));
     for (double& x : a) x = next();
@@ -60,18 +62,23 @@ bool EquilibriumDetector::sample(double t, const State& s, const SystemMetrics& 
   sumA_.assign(nc, 0.0), sumP_.assign(nc, 0.0), sumM_ = 0, nsum_ = 0;
   EquilibriumReport r{1e30, 1e30, 1e30, 1e30, 0, 1e30};
   double pres = 0, area = 0;
+  int pres_cell = -1, area_cell = -1;
   for (size_t k = 0; k < nc; ++k) {
     const Cell& c = s.cells[k];
+    double dp = 0;
     if (osmosis_)
-      pres = std::max(pres, std::abs(P[k] + c.Pi) / std::abs(c.Pi));
+      dp = std::abs(P[k] + c.Pi) / std::abs(c.Pi);
     else if (have_prev_)
-      pres = std::max(pres, std::abs(P[k] - P_prev_[k]) / std::max(std::abs(c.P_T), 1.0));
-    if (have_prev_) area = std::max(area, std::abs(A[k] - A_prev_[k]) / A[k]);
+      dp = std::abs(P[k] - P_prev_[k]) / std::max(std::abs(c.P_T), 1.0);
+    if (dp > pres) pres = dp, pres_cell = static_cast<int>(k);
+    const double da = have_prev_ ? std::abs(A[k] - A_prev_[k]) / A[k] : 0.0;
+    if (da > area) area = da, area_cell = static_cast<int>(k);
   }
   if (have_prev_) {
     r.pressure = pres / c_.pressure_tol;
     r.area = area / c_.area_tol;
     r.mass = std::abs(M - M_prev_) / M / c_.mass_tol;
+    r.pressure_cell = pres_cell, r.area_cell = area_cell;
   }
   A_prev_ = A;
   P_prev_ = P;

@@ -23,6 +23,7 @@ struct EquilibriumReport {
   double pressure = 0, mass = 0, area = 0, speed = 0;  // each measure / its tolerance
   double fluid_drift = 0;  // rms fluid drift (m/s), reported, not a criterion
   double distance = 0;  // the largest: <= 1 means this window passes
+  int pressure_cell = -1, area_cell = -1;  // the cells that set those two measures (where a state fails to settle)
 };
 
 class EquilibriumDetector {

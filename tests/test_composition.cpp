@@ -177,7 +177,9 @@ TEST(Neighbours, EveryFamilyMatchesABruteForceSearch) {
       pairs += static_cast<long>(want.size());
     }
     // Non-bonded wall pairs come within range only when a wall folds.
-    if (f != Family::WallWall) EXPECT_GT(pairs, 0) << static_cast<int>(f);
+    if (f != Family::WallWall) {
+      EXPECT_GT(pairs, 0) << static_cast<int>(f);
+    }
     EXPECT_EQ(nb.owners(f), owners) << static_cast<int>(f);
   }
 }
