@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <iomanip>
 #include <numbers>
@@ -35,8 +36,11 @@ namespace {
 class SeriesObserver final : public RunObserver {
  public:
   using CheckpointFn = std::function<void(const Simulation&, const RunProgress&, const std::string& csv)>;
-  SeriesObserver(const RunOptions& opt, double x, const std::string* resumed_csv, CheckpointFn on_checkpoint)
-      : opt_(opt), x_(x), on_checkpoint_(std::move(on_checkpoint)) {
+  // snapshot_dir: where `[run] snapshot_interval` writes step_<N>.xyz.
+  SeriesObserver(const RunOptions& opt, double x, const std::string* resumed_csv, CheckpointFn on_checkpoint,
+                 std::string snapshot_dir, std::string tag)
+      : opt_(opt), x_(x), on_checkpoint_(std::move(on_checkpoint)), snapshot_dir_(std::move(snapshot_dir)),
+        tag_(std::move(tag)) {
     rows_ << std::setprecision(9);
     if (resumed_csv) {
       rows_ << *resumed_csv;
@@ -65,6 +69,17 @@ class SeriesObserver final : public RunObserver {
   void progress(const Simulation& sim, double distance) override {
     if (opt_.progress) opt_.progress(x_, sim.state().step, sim.state().time, distance);
   }
+  // One file a snapshot, written whole (temporary file, then rename), so an
+  // interrupted run never leaves half a frame.
+  void snapshot(const Simulation& sim) override {
+    const State& s = sim.state();
+    fs::create_directories(snapshot_dir_);
+    char name[32];
+    std::snprintf(name, sizeof name, "step_%09ld.xyz", s.step);
+    std::ostringstream c;
+    c << std::setprecision(9) << tag_ << " step " << s.step << " t = " << s.time << " s";
+    atomic_write(snapshot_dir_ + "/" + name, snapshot_extxyz(s, c.str()));
+  }
   void unstable(const State& good, const Diagnostic& d) override {
     last_good_ = snapshot_extxyz(good, "last good state before: " + d.message);
   }
@@ -78,6 +93,7 @@ class SeriesObserver final : public RunObserver {
   const RunOptions& opt_;
   double x_;
   CheckpointFn on_checkpoint_;
+  std::string snapshot_dir_, tag_;
   std::ostringstream rows_;
   std::string last_good_;
 };
@@ -373,7 +389,9 @@ SceneResult run_scene(const Scene& sc, const RunOptions& opt) {
       write_checkpoint(ck_path, ck);
       if (opt.stop_after_checkpoints > 0 && ++checkpoints_written == opt.stop_after_checkpoints) throw SweepInterrupted();
     };
-    SeriesObserver obs(opt, x, resuming ? &resumed.series_csv : nullptr, write_ck);
+    const std::string tag = sc.name + " X/X0=" + std::to_string(x);
+    SeriesObserver obs(opt, x, resuming ? &resumed.series_csv : nullptr, write_ck,
+                       (fs::path(opt.out_dir) / state_folder_name(x) / "snapshots").string(), tag);
     DryingControl dry = sc.drying;
     if (x >= 1.0) dry.ramp_time = 0;  // the fresh state starts from the set-up
     StateRecord rec;
@@ -393,7 +411,6 @@ SceneResult run_scene(const Scene& sc, const RunOptions& opt) {
     fs::create_directories(rec.folder);
     const std::string base = rec.folder + "/";
     atomic_write(base + "timeseries.csv", obs.csv());
-    const std::string tag = sc.name + " X/X0=" + std::to_string(x);
     if (rec.result.diag.unstable) {
       // Nothing unstable is written as a result: only the diagnostic state.
       atomic_write(base + "unstable.xyz", snapshot_extxyz(s, tag + " " + rec.result.diag.message));

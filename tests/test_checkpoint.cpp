@@ -5,6 +5,7 @@
 // a dried one (which needs the fresh reference restored).
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -101,6 +102,44 @@ TEST(Checkpoint, StopPointsCoverBothStates) {
   ASSERT_EQ(r.states.size(), 2u);
   EXPECT_GT(r.states[0].result.steps, 700) << "checkpoint 1 must fall inside the fresh state";
   EXPECT_LT(r.states[0].result.steps, 4 * 700) << "checkpoint 4 must fall inside the dried state";
+  fs::remove_all(root);
+}
+
+// `[run] snapshot_interval = N` writes the particles every N steps of each
+// state into state_<X>/snapshots/step_<step>.xyz (the sweep's step count, as
+// in timeseries.csv), each a whole extended-XYZ frame with the step and time
+// in its comment line. The last step of a state is final.xyz, not a snapshot.
+TEST(Snapshots, EveryIntervalOfEveryStateIsWritten) {
+  Scene sc = small_sweep();
+  sc.run.checkpoint_interval = 0;
+  sc.run.snapshot_interval = 500;
+  const fs::path root = test::fresh_temp_dir("drycell_snapshots");
+  const SceneResult r = test::run_scene_in(sc, root);
+  ASSERT_EQ(r.states.size(), 2u);
+  for (size_t k = 0; k < 2; ++k) {
+    const fs::path dir = root / (k == 0 ? "state_1.00" : "state_0.60") / "snapshots";
+    const long steps = r.states[k].result.steps;
+    ASSERT_GE(steps, 500) << "the state must be long enough to take a snapshot";
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+    EXPECT_EQ(static_cast<long>(names.size()), (steps - 1) / 500) << dir;
+    const long first = (k == 0 ? 0 : r.states[0].result.steps) + 500;
+    char name[32];
+    std::snprintf(name, sizeof name, "step_%09ld.xyz", first);
+    ASSERT_TRUE(fs::exists(dir / name)) << dir / name;
+    const std::string frame = read(dir / name);
+    std::istringstream in(frame);
+    long n = 0;
+    std::string comment;
+    in >> n;
+    in.ignore();
+    std::getline(in, comment);
+    EXPECT_GT(n, 0);
+    EXPECT_NE(comment.find("step " + std::to_string(first) + " t = "), std::string::npos) << comment;
+    long lines = 0;
+    for (std::string l; std::getline(in, l);) ++lines;
+    EXPECT_EQ(lines, n) << "a whole frame: one line per particle";
+  }
   fs::remove_all(root);
 }
 

@@ -77,7 +77,7 @@ max_time = {r['max_time']}
 check_interval = 100
 sample_interval = 1000
 {extra}
-# Turgor equilibrium (docs/model-decisions.md D11): over two consecutive
+# Turgor equilibrium (docs/model-decisions.md D12): over two consecutive
 # windows of 1e-5 s, every cell's |P + Pi|/|Pi| < 1 %, window means of fluid
 # mass and cell areas change by < {r['tol']}, and walls drift slower than 2 mm/s.
 [run.equilibrium]

@@ -2,7 +2,7 @@
 // particle. Not in the paper. Each dryness state is quasi-static and run to
 // rest, and at rest this force is zero, so equilibria are unchanged; it only
 // removes the lightly damped collective modes that otherwise take most of the
-// run to die out (decision D12; test RelaxationDamping.SameEquilibrium).
+// run to die out (decision D13; test RelaxationDamping.SameEquilibrium).
 #include "effects.hpp"
 
 namespace drycell::effects {
