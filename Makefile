@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 PROFILE ?= quick
 
-.PHONY: deps configure build test validate bench clean
+.PHONY: deps configure build test validate bench accuracy clean
 
 deps:
 	@./scripts/install-deps.sh
@@ -24,6 +24,12 @@ validate: configure
 
 bench: build
 	@./scripts/bench.sh $(BUILD)
+
+# The accuracy-cost study alone, with its figures: make accuracy STUDY=bench/accuracy/full.toml
+STUDY ?= bench/accuracy/quick.toml
+accuracy: configure
+	@cmake --build $(BUILD) -j $(JOBS) --target drycell drycell-accuracy
+	@./scripts/accuracy-report.sh $(STUDY) $(BUILD)
 
 clean:
 	rm -rf $(BUILD) reports/out

@@ -1,0 +1,33 @@
+#!/bin/sh
+# The accuracy-cost study on its own: runs (or reuses) a study and draws its
+# figures, without the rest of a validation profile or the benchmarks.
+#   scripts/accuracy-report.sh [STUDY] [BUILD]
+#     STUDY  study file [bench/accuracy/quick.toml]; bench/accuracy/full.toml is the whole ladder (hours)
+#     BUILD  build folder with app/drycell and bench/drycell-accuracy [build]
+#   JOBS=N   runs at once [nproc]
+# Writes reports/out/accuracy/<study name>/: the tables (accuracy_cost.csv,
+# accuracy_errors.csv, accuracy_orders.csv, accuracy_table.csv,
+# accuracy_summary.md), fig_accuracy_cost.png, fig_accuracy_convergence.png
+# and accuracy.pdf. Runs live in runs/accuracy/<study name>/ and are reused
+# while the case files and the drycell program are unchanged.
+set -eu
+root=$(cd "$(dirname "$0")/.." && pwd)
+study=${1:-$root/bench/accuracy/quick.toml}
+build=${2:-$root/build}
+jobs=${JOBS:-$(nproc)}
+case $study in /*) ;; *) study=$PWD/$study ;; esac
+case $build in /*) ;; *) build=$PWD/$build ;; esac
+[ -f "$study" ] || { echo "accuracy-report.sh: $study: no such study file" >&2; exit 2; }
+[ -x "$build/bench/drycell-accuracy" ] || { echo "accuracy-report.sh: $build/bench/drycell-accuracy: not built (make build)" >&2; exit 2; }
+name=$(sed -n 's/^name *= *"\(.*\)"/\1/p' "$study" | head -n 1)
+[ -n "$name" ] || { echo "accuracy-report.sh: $study: [study] name missing" >&2; exit 2; }
+out=$root/reports/out/accuracy/$name
+"$build/bench/drycell-accuracy" --study "$study" --build "$build" --root "$root" --out "$out" --jobs "$jobs"
+common="datadir='$out'; outdir='$out'; rep='$root/reports'"
+gnuplot -e "$common; embedded=0" "$root/reports/accuracy.gp"
+gnuplot -e "$common; embedded=0" "$root/reports/convergence.gp"
+# The PDF is drawn to a temporary name and renamed, so a failed gnuplot
+# leaves the previous one whole.
+gnuplot -e "$common; embedded=1; load '$root/reports/common.gp'; eval pdfterm; set output '$out/accuracy.pdf.tmp'; load '$root/reports/accuracy.gp'; load '$root/reports/convergence.gp'; unset output"
+mv "$out/accuracy.pdf.tmp" "$out/accuracy.pdf"
+echo "accuracy-report.sh: $out/accuracy_summary.md, fig_accuracy_cost.png, fig_accuracy_convergence.png, accuracy.pdf"
