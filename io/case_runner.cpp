@@ -390,8 +390,9 @@ SceneResult run_scene(const Scene& sc, const RunOptions& opt) {
       if (opt.stop_after_checkpoints > 0 && ++checkpoints_written == opt.stop_after_checkpoints) throw SweepInterrupted();
     };
     const std::string tag = sc.name + " X/X0=" + std::to_string(x);
-    SeriesObserver obs(opt, x, resuming ? &resumed.series_csv : nullptr, write_ck,
-                       (fs::path(opt.out_dir) / state_folder_name(x) / "snapshots").string(), tag);
+    const fs::path folder = fs::path(opt.out_dir) / state_folder_name(x);
+    SeriesObserver obs(opt, x, resuming ? &resumed.series_csv : nullptr, write_ck, (folder / "snapshots").string(),
+                       tag);
     DryingControl dry = sc.drying;
     if (x >= 1.0) dry.ramp_time = 0;  // the fresh state starts from the set-up
     StateRecord rec;
@@ -407,7 +408,7 @@ SceneResult run_scene(const Scene& sc, const RunOptions& opt) {
     rec.interior = normalise(rec.result.final, fresh, s, true);
     rec.mean = mean_shape(rec.result.final);
     tissue_ratios(rec, fresh);
-    rec.folder = (fs::path(opt.out_dir) / state_folder_name(x)).string();
+    rec.folder = folder.string();
     fs::create_directories(rec.folder);
     const std::string base = rec.folder + "/";
     atomic_write(base + "timeseries.csv", obs.csv());

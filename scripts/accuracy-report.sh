@@ -23,11 +23,5 @@ name=$(sed -n 's/^name *= *"\(.*\)"/\1/p' "$study" | head -n 1)
 [ -n "$name" ] || { echo "accuracy-report.sh: $study: [study] name missing" >&2; exit 2; }
 out=$root/reports/out/accuracy/$name
 "$build/bench/drycell-accuracy" --study "$study" --build "$build" --root "$root" --out "$out" --jobs "$jobs"
-common="datadir='$out'; outdir='$out'; rep='$root/reports'"
-gnuplot -e "$common; embedded=0" "$root/reports/accuracy.gp"
-gnuplot -e "$common; embedded=0" "$root/reports/convergence.gp"
-# The PDF is drawn to a temporary name and renamed, so a failed gnuplot
-# leaves the previous one whole.
-gnuplot -e "$common; embedded=1; load '$root/reports/common.gp'; eval pdfterm; set output '$out/accuracy.pdf.tmp'; load '$root/reports/accuracy.gp'; load '$root/reports/convergence.gp'; unset output"
-mv "$out/accuracy.pdf.tmp" "$out/accuracy.pdf"
+"$root/reports/accuracy_figures.sh" "$out" "$out" "$out/accuracy.pdf"
 echo "accuracy-report.sh: $out/accuracy_summary.md, fig_accuracy_cost.png, fig_accuracy_convergence.png, accuracy.pdf"

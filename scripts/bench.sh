@@ -284,10 +284,7 @@ if command -v gnuplot >/dev/null; then
   fi
   if [ "$acc_ok" = 1 ]; then
     # Pareto plot and convergence figure: PNGs, and pages appended to the PDF.
-    acc_common="datadir='$OUT/accuracy'; outdir='$OUT'; rep='$root/reports'"
-    if gnuplot -e "$acc_common; embedded=0" "$root/reports/accuracy.gp" &&
-       gnuplot -e "$acc_common; embedded=0" "$root/reports/convergence.gp" &&
-       gnuplot -e "$acc_common; embedded=1; load '$root/reports/common.gp'; eval pdfterm; set output '$OUT/bench_accuracy.pdf'; load '$root/reports/accuracy.gp'; load '$root/reports/convergence.gp'; unset output"; then
+    if "$root/reports/accuracy_figures.sh" "$OUT/accuracy" "$OUT" "$OUT/bench_accuracy.pdf"; then
       if command -v pdfunite >/dev/null && pdfunite "$OUT/bench_report.pdf" "$OUT/bench_accuracy.pdf" "$OUT/bench_all.pdf"; then
         mv "$OUT/bench_all.pdf" "$OUT/bench_report.pdf"
       fi
