@@ -1,6 +1,7 @@
 // drycell: run a case file, check it, or list the effects a scene can compose.
 //   drycell run CASE.toml [--out DIR] [--threads N] [--quiet] [--resume] [--lowest-state X]
 //   drycell check CASE.toml
+//   drycell probe CASE.toml --from OUT [--steps N] [--every M] [--csv FILE] [--threads N]
 //   drycell effects
 // Exit codes: 0 success, 1 a state did not reach equilibrium or went unstable,
 // 2 bad input (the message names file, key and reason).
@@ -13,6 +14,7 @@
 #include <unistd.h>
 
 #include "io/case_runner.hpp"
+#include "io/probe.hpp"
 #include "io/scene.hpp"
 #include "model/registry.hpp"
 
@@ -59,6 +61,22 @@ int cmd_run(const std::string& case_path, std::string out, int threads, bool qui
   return res.all_equilibrium && res.states.size() == sc.states.size() ? 0 : 1;
 }
 
+// Runs the checkpointed state on and writes the per-cell, per-effect power
+// (io/probe.hpp). The run folder and its checkpoint are only read.
+int cmd_probe(const std::string& case_path, drycell::ProbeOptions opt, int threads) {
+  using namespace drycell;
+  const Scene sc = load_scene(case_path);
+  if (threads > 0) omp_set_num_threads(threads);
+  if (opt.csv.empty()) opt.csv = opt.run_dir + "/probe.csv";
+  const ProbeResult r = probe_checkpoint(sc, opt);
+  if (r.checkpoint_revision != git_revision())
+    std::fprintf(stderr, "drycell: note: checkpoint written by revision %s, probed with %s\n",
+                 r.checkpoint_revision.c_str(), git_revision().c_str());
+  std::printf("%s X/X0=%.2f: steps %ld to %ld, %s; %ld rows in %s\n", sc.name.c_str(), r.x_over_x0, r.first_step,
+              r.last_step, r.stop_reason.c_str(), r.rows, opt.csv.c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -78,10 +96,19 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1e-6, 1.0));
   auto* check = app.add_subcommand("check", "validate a case file and exit");
   check->add_option("case", case_path, "case file (.toml)")->required();
+  drycell::ProbeOptions popt;
+  auto* probe = app.add_subcommand("probe", "run a checkpointed state on and split each cell's power by effect");
+  probe->add_option("case", case_path, "case file (.toml) the checkpoint was written for")->required();
+  probe->add_option("--from", popt.run_dir, "run folder holding checkpoint.bin")->required();
+  probe->add_option("--steps", popt.steps, "steps to run on (default 100000)");
+  probe->add_option("--every", popt.every, "steps between rows, a multiple of check_interval (default 100)");
+  probe->add_option("--csv", popt.csv, "output file (default FROM/probe.csv)");
+  probe->add_option("--threads", threads, "OpenMP threads (default: all cores)");
   app.add_subcommand("effects", "list the effects a case file can name");
   CLI11_PARSE(app, argc, argv);
   try {
     if (*run) return cmd_run(case_path, out, threads, quiet, resume, lowest);
+    if (*probe) return cmd_probe(case_path, popt, threads);
     if (*check) {
       const auto sc = drycell::load_scene(case_path);
       std::printf("%s: ok (%s, %zu states, %zu effects)\n", case_path.c_str(), sc.scene_kind.c_str(),

@@ -147,7 +147,7 @@ void write_checkpoint(const std::string& path, const SweepCheckpoint& ck) {
   atomic_write(path, o.bytes());
 }
 
-SweepCheckpoint read_checkpoint(const std::string& path, const Scene& sc, const State& base) {
+SweepCheckpoint read_checkpoint(const std::string& path, const Scene& sc, const State& base, bool any_revision) {
   In in(read_file(path), path);
   for (char ch : kMagic)
     if (in.pod<char>() != ch) throw std::runtime_error(path + ": not a DryCell checkpoint");
@@ -156,7 +156,7 @@ SweepCheckpoint read_checkpoint(const std::string& path, const Scene& sc, const 
   if (ck.case_name != sc.name || ck.case_digest != scene_digest(sc))
     throw std::runtime_error(path + ": written for case " + ck.case_name + " (digest " + ck.case_digest +
                              "), not for the case file as it is now; run without --resume to start over");
-  if (ck.revision != git_revision())
+  if (ck.revision != git_revision() && !any_revision)
     throw std::runtime_error(path + ": written by program revision " + ck.revision + ", this is " +
                              git_revision() + "; a resumed run would not match an uninterrupted one");
   ck.state_index = in.pod<std::int32_t>(), ck.x_prev = in.pod<double>(), ck.sweep_csv = in.str();

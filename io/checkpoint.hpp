@@ -41,6 +41,9 @@ std::string scene_digest(const Scene& sc);
 void write_checkpoint(const std::string& path, const SweepCheckpoint& ck);
 // `base` is the scene's set-up state: it supplies what never changes (the
 // material, constants, bonds, pores); its sizes must match the checkpoint.
-SweepCheckpoint read_checkpoint(const std::string& path, const Scene& sc, const State& base);
+// `any_revision`: accept a checkpoint of another program revision (the probe,
+// which says so; a resumed sweep never does).
+SweepCheckpoint read_checkpoint(const std::string& path, const Scene& sc, const State& base,
+                                bool any_revision = false);
 
 }  // namespace drycell

@@ -30,7 +30,7 @@ const Effect* Simulation::effect(std::string_view name) const {
   return nullptr;
 }
 
-void Simulation::compute_rates(double dt) {
+void Simulation::compute_rates(double dt, const EffectTrace& trace) {
   auto& p = s_.p;
   const int n = p.size();
 #pragma omp parallel for schedule(static) if (n > 2000)
@@ -60,6 +60,7 @@ void Simulation::compute_rates(double dt) {
   for (const auto& e : effects_) {
     if (e->stage() != Stage::Geometry && !settled) settle(), settled = true;
     e->apply(s_, nb_, dt);
+    if (trace) trace(*e, s_);
   }
   if (!settled) settle();
 }

@@ -1,5 +1,6 @@
 #pragma once
 // Composes the listed effects over a state and advances it with leapfrog.
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -19,9 +20,12 @@ class Simulation {
   // previous half step; v_{n+1/2} = v_{n-1/2} + dt a_n, rho*, m likewise;
   // x_{n+1} = x_n + dt v_{n+1/2}.
   void step(double dt);
+  // Called after each effect has run, with the accumulators so far: the
+  // difference between two calls is that effect's share (`drycell probe`).
+  using EffectTrace = std::function<void(const Effect&, const State&)>;
   // Zero the accumulators, refresh geometry and neighbour lists, run every
   // effect in stage order. Public so tests can probe forces at a state.
-  void compute_rates(double dt);
+  void compute_rates(double dt, const EffectTrace& trace = {});
 
   State& state() { return s_; }
   const State& state() const { return s_; }

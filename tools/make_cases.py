@@ -21,9 +21,13 @@ RES = {
 # creep is 3e-4 per window (a creep rate of 30/s; with the ~3e-4 s creep time
 # seen in tissues that leaves about 1 % of area to come). Paper: 1e-4.
 TISSUE_RES = {
-    "paper": dict(RES["paper"]),
+    "paper": dict(RES["paper"], dt='"auto"\ndt_factor = 0.8', max_steps=4000000, max_time="5e-3"),
     "quick": dict(RES["coarse"], tol="3e-4", dt='"auto"\ndt_factor = 0.8', max_steps=1000000),
 }
+# Paper tissues take the adaptive step too: the paper's fixed 2e-9 s is above
+# the grape tissues' limit from X/X0 = 0.2 on (docs/stability.md mechanisms 7
+# and 9); set dt = 2e-9 to run the paper's setting. The grape dense tissue
+# needs 1.37e6 steps at X/X0 = 0.1 to settle (mechanism 10): max_steps 4e6.
 # (quick tissues take 0.8 of the stability limit, re-evaluated every check:
 # about 5.8e-9 s fresh, set by the combined wall springs (cell-cell contact
 # the stiffest), falling as sqrt(X/X0) with the wall mass to ~1.6e-9 s at

@@ -1,0 +1,158 @@
+// Power by effect (model/effect_power.hpp) and `drycell probe`: the split
+// gives every effect its own force (for an effect with a potential energy,
+// its power summed over cells is -dE/dt along the particle velocities), the
+// shares add up to the total f . v of each cell, and the probe runs a
+// checkpointed state on without touching the run folder.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "helpers.hpp"
+#include "io/probe.hpp"
+#include "model/effect_power.hpp"
+
+namespace drycell {
+namespace {
+namespace fs = std::filesystem;
+
+// Eight touching cells (6 a side), dried effects, particles moved and set moving.
+Scene mini_dense() {
+  Scene sc = load_scene(test::source_path("cases/tissue/apple_mini_quick.toml"));
+  sc.layout.removed.clear();
+  sc.layout.row_counts = {3, 2, 3};
+  sc.name = "apple_mini_dense_probe_test";
+  return sc;
+}
+
+Simulation moving_tissue(const Scene& sc) {
+  State s = test::state_for_scene(sc);
+  record_fresh_reference(s);  // the set-up as the fresh reference, and a dried state:
+  for (Cell& c : s.cells) c.x_over_x0 = 0.4;  // wall contraction and wall drying act
+  test::perturb(s, 2718, 0.1 * s.c.x0, 1e-3);  // enough to bring some fluid inside the wall-fluid gap
+  return Simulation(std::move(s), sc.effects_dried);
+}
+
+TEST(EffectPower, SharesAddUpToEachCellsTotalPower) {
+  const Scene sc = mini_dense();
+  Simulation sim = moving_tissue(sc);
+  const EffectPower pw = effect_power(sim, sc.effects_dried, 1e-9);
+  ASSERT_EQ(pw.cells, 8);
+  // The total force, from an ordinary rate evaluation of another copy.
+  Simulation total(sim.state(), sc.effects_dried);
+  total.compute_rates(1e-9);
+  const State& s = total.state();
+  for (int k = 0; k < pw.cells; ++k) {
+    double want = 0, scale = 0, got = 0;
+    for (int i = 0; i < s.p.size(); ++i)
+      if (s.p.cell[i] == k) {
+        want += s.p.f.col(i).dot(s.p.v.col(i));
+        scale += s.p.f.col(i).norm() * s.p.v.col(i).norm();
+      }
+    for (size_t e = 0; e < pw.effects.size(); ++e) got += pw.fluid_at(e, k) + pw.wall_at(e, k);
+    ASSERT_GT(scale, 0.0);
+    EXPECT_NEAR(got, want, 1e-12 * scale) << "cell " << k;
+  }
+  // Only force-stage effects, each once, and the run's own state untouched.
+  for (const char* geometry : {"cell_height", "smoothing_length", "wall_drying", "equation_of_state"})
+    EXPECT_EQ(std::count(pw.effects.begin(), pw.effects.end(), geometry), 0) << geometry;
+  EXPECT_EQ(sim.state().p.f.squaredNorm(), 0.0);
+}
+
+class PowerIsMinusEnergyRate : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(PowerIsMinusEnergyRate, AlongTheVelocities) {
+  const std::string name = GetParam();
+  const Scene sc = mini_dense();
+  Simulation sim = moving_tissue(sc);
+  const EffectPower pw = effect_power(sim, sc.effects_dried, 1e-9);
+  const auto at = std::find(pw.effects.begin(), pw.effects.end(), name);
+  ASSERT_NE(at, pw.effects.end()) << name;
+  const size_t e = at - pw.effects.begin();
+  double power = 0, scale = 0;
+  for (int k = 0; k < pw.cells; ++k) {
+    power += pw.fluid_at(e, k) + pw.wall_at(e, k);
+    scale += std::abs(pw.fluid_at(e, k)) + std::abs(pw.wall_at(e, k));
+  }
+  ASSERT_GT(scale, 0.0) << name << " does no work on this state";
+  // dE/dt by central differences along x + tau v (tau * |v| ~ 1e-7 x0).
+  sim.compute_rates(1e-9);  // geometry and lists as the split saw them
+  State& s = sim.state();
+  const Effect* eff = sim.effect(name);
+  const double tau = 1e-7 * s.c.x0 / 1e-3;
+  const Eigen::Matrix2Xd x = s.p.x;
+  s.p.x = x + tau * s.p.v;
+  const double Ep = *eff->energy(s, sim.neighbours());
+  s.p.x = x - tau * s.p.v;
+  const double Em = *eff->energy(s, sim.neighbours());
+  s.p.x = x;
+  const double rate = (Ep - Em) / (2 * tau);
+  EXPECT_NEAR(power, -rate, 1e-5 * scale) << name << ": power " << power << " W, -dE/dt " << -rate << " W";
+}
+
+INSTANTIATE_TEST_SUITE_P(EnergyEffects, PowerIsMinusEnergyRate,
+                         ::testing::Values("wall_stiffness", "wall_bending", "wall_contraction", "wall_fluid_repulsion",
+                                           "wall_fluid_attraction", "cell_cell_repulsion", "pectin"),
+                         [](const auto& info) { return std::string(info.param); });
+
+std::string read(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::ostringstream o;
+  o << f.rdbuf();
+  return o.str();
+}
+
+TEST(Probe, RunsOnFromACheckpointAndLeavesItAsItWas) {
+  Scene sc = mini_dense();
+  sc.states = {1.0};
+  sc.run.checkpoint_interval = 500;
+  const fs::path dir = test::fresh_temp_dir("drycell_probe_test");
+  RunOptions opt;
+  opt.out_dir = dir.string();
+  opt.stop_after_checkpoints = 2;  // stopped in the fresh state at step 1000
+  EXPECT_THROW(run_scene(sc, opt), SweepInterrupted);
+  const std::string before = read(dir / "checkpoint.bin");
+  ASSERT_FALSE(before.empty());
+
+  ProbeOptions po;
+  po.run_dir = dir.string();
+  po.steps = 300;
+  po.every = 100;
+  po.csv = (dir / "probe.csv").string();
+  const ProbeResult r = probe_checkpoint(sc, po);
+  EXPECT_EQ(r.first_step, 1000);
+  EXPECT_EQ(r.last_step, 1300);
+  EXPECT_EQ(r.stop_reason, "max_steps");
+  EXPECT_EQ(read(dir / "checkpoint.bin"), before);
+  EXPECT_FALSE(fs::exists(dir / "state_1.00"));  // no results of a state written
+
+  std::istringstream csv(read(po.csv));
+  std::string head, line;
+  std::getline(csv, head);
+  EXPECT_NE(head.find("pectin_wall_W"), std::string::npos);
+  EXPECT_NE(head.find("cell_cell_repulsion_fluid_W"), std::string::npos);
+  EXPECT_EQ(head.find("moisture_removal"), std::string::npos);  // not in the scene: no column
+  long rows = 0;
+  std::set<std::string> steps;
+  while (std::getline(csv, line)) {
+    ++rows;
+    steps.insert(line.substr(0, line.find(',')));
+  }
+  EXPECT_EQ(rows, r.rows);
+  EXPECT_EQ(rows, 8 * static_cast<long>(steps.size()));  // one row per cell per sample
+  EXPECT_EQ(steps, (std::set<std::string>{"1000", "1100", "1200", "1300"}));
+
+  po.every = 150;  // not a multiple of check_interval (100): no probe at all
+  try {
+    probe_checkpoint(sc, po);
+    ADD_FAILURE() << "an interval off the check grid was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("check_interval"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace drycell
