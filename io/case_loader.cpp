@@ -149,6 +149,8 @@ Scene load_scene(const std::string& case_path) {
   require(sc.run.dt_factor <= 1.0, r, "dt_factor", "must not exceed 1 (a fraction of the stability limit)");
   // How the wall springs' limits combine (docs/stability.md, mechanism 6).
   sc.run.combine_wall_springs = r.choice("spring_limits", {"combined", "separate"}, std::string("combined")) == "combined";
+  // Which velocity the continuity equation uses (decision D24, docs/stability.md mechanism 2).
+  sc.run.half_step_density = r.choice("density_update", {"lagged", "half_step"}, std::string("lagged")) == "half_step";
   sc.run.max_steps = r.integer("max_steps");
   sc.run.max_time = r.positive("max_time");
   sc.run.check_interval = r.integer("check_interval", 100);

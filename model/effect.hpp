@@ -38,6 +38,10 @@ class Effect {
   // that act on the same particle add their stiffness, so the integrator
   // combines these limits as omega^2 = sum omega_e^2, not as a minimum.
   virtual bool wall_spring() const { return false; }
+  // True for a rate computed from the particle velocities that integrates
+  // like the positions (continuity: drho*/dt from v). With the half-step
+  // density update (D24) it is evaluated after the kick, with v_{n+1/2}.
+  virtual bool velocity_rate() const { return false; }
 };
 
 }  // namespace drycell

@@ -4,6 +4,7 @@ namespace drycell {
 
 EffectPower effect_power(const Simulation& sim, const std::vector<std::string>& effects, double dt) {
   Simulation copy(sim.state(), effects);
+  copy.half_step_density(sim.half_step_density());
   EffectPower out;
   out.cells = static_cast<int>(copy.state().cells.size());
   for (const auto& e : copy.effects())

@@ -14,6 +14,7 @@ StateResult run_state(Simulation& sim, double x_from, double x_to, const DryingC
   res.x_nominal = x_to;
   EquilibriumDetector eq(rc.eq, sim.has("osmotic_mass_transfer"));
   sim.combine_wall_springs(rc.combine_wall_springs);
+  sim.half_step_density(rc.half_step_density);
   RunProgress pg;
   if (resume) {
     pg = *resume;

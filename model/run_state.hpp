@@ -15,6 +15,7 @@ struct RunControl {
   double dt = 2e-9;           // fixed step (s); <= 0 selects the adaptive step
   double dt_factor = 0.5;     // adaptive: this fraction of the smallest stability limit
   bool combine_wall_springs = true;  // wall-spring limits add as omega^2 (false: plain minimum)
+  bool half_step_density = false;    // continuity with v_{n+1/2} ([run] density_update, D24)
   long max_steps = 1000000;
   double max_time = 1.0;      // s of simulated time in one state
   long check_interval = 100;  // steps between stability and equilibrium checks

@@ -24,7 +24,8 @@ class Simulation {
   // difference between two calls is that effect's share (`drycell probe`).
   using EffectTrace = std::function<void(const Effect&, const State&)>;
   // Zero the accumulators, refresh geometry and neighbour lists, run every
-  // effect in stage order. Public so tests can probe forces at a state.
+  // effect in stage order (with the half-step density, all but the velocity
+  // rates, which step() runs after the kick). Public so tests can probe forces.
   void compute_rates(double dt, const EffectTrace& trace = {});
 
   State& state() { return s_; }
@@ -39,6 +40,11 @@ class Simulation {
   // false: wall-spring limits as a plain minimum, as if each spring acted
   // alone ([run] spring_limits = "separate"; shown unstable in docs/stability.md).
   void combine_wall_springs(bool yes) { combine_springs_ = yes; }
+  // true: density rates from the velocities (continuity) use v_{n+1/2}, after
+  // the kick, as the positions do; false (default): v_{n-1/2}, lagging the
+  // density a step behind the positions (decision D24, docs/stability.md).
+  void half_step_density(bool yes) { half_step_density_ = yes; }
+  bool half_step_density() const { return half_step_density_; }
 
  private:
   NeighbourRequest request() const;
@@ -47,6 +53,7 @@ class Simulation {
   Neighbours nb_;
   double skin_factor_;
   bool combine_springs_ = true;
+  bool half_step_density_ = false;
   std::vector<double> cell_dm_;  // per-cell fluid mass change of a step (scratch)
 };
 

@@ -63,6 +63,37 @@ TEST(HardCases, SeparateSpringLimitsBlowUpCombinedDoNot) {
   fs::remove_all(dir);
 }
 
+// The remedy of mechanism 2, shown: prescribed-moisture drying (no osmosis in
+// the dried state) of an apple cell at the fixed 5e-9 s blows up within a few
+// thousand steps with the continuity equation on v_{n-1/2} ("lagged"), and
+// reaches equilibrium with v_{n+1/2} ("half_step", decision D24).
+TEST(HardCases, PrescribedMoistureNeedsTheHalfStepDensity) {
+  Scene sc = load_scene(source_path("cases/single_cell/apple_x03_coarse.toml"));
+  sc.states = {1.0, 0.8};
+  sc.drying.reading = DryingReading::PrescribedMoisture;
+  std::erase(sc.effects_dried, std::string("osmotic_mass_transfer"));
+  sc.effects_dried.push_back("moisture_removal");
+  const fs::path dir = test::fresh_temp_dir("drycell_hard_prescribed");
+  for (bool half_step : {false, true}) {
+    sc.run.half_step_density = half_step;
+    const SceneResult res = test::run_scene_in(sc, dir);
+    ASSERT_EQ(res.states.size(), 2u);
+    EXPECT_TRUE(res.states[0].result.equilibrium) << res.states[0].result.stop_reason;
+    const auto& dried = res.states[1];
+    if (half_step) {
+      EXPECT_FALSE(dried.result.diag.unstable) << dried.result.diag.message;
+      EXPECT_TRUE(dried.result.equilibrium) << dried.result.stop_reason;
+      EXPECT_NEAR(dried.all.x_measured, 0.8, 1e-3);  // the moisture the reading prescribes
+      RecordProperty("A_over_A0_at_0.8", test::sci(dried.all.A));
+    } else {
+      EXPECT_TRUE(dried.result.diag.unstable) << "the lagged density was expected to fail here: "
+                                              << dried.result.stop_reason;
+      RecordProperty("lagged_failure", dried.result.diag.message);
+    }
+  }
+  fs::remove_all(dir);
+}
+
 // The grape 20 % porous tissue (39 slots, 7 pores, 6 a side), dt at 0.9 of
 // the limit, driven hard: a short fresh inflation (not to equilibrium), then
 // one 2e-5 s ramp straight down to X/X0 = 0.1 (the wall contraction and the

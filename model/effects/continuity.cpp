@@ -28,6 +28,7 @@ class Continuity final : public Effect {
       p.drho2d[i] += sum;
     }
   }
+  bool velocity_rate() const override { return true; }
 };
 
 }  // namespace
