@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "case_runner.hpp"
 #include "model/registry.hpp"
 #include "toml_section.hpp"
 
@@ -126,6 +127,12 @@ Scene load_scene(const std::string& case_path) {
   for (size_t k = 1; k < sc.states.size(); ++k)
     require(sc.states[k] > 0 && sc.states[k] < sc.states[k - 1], d, "states",
             "must decrease and stay above 0 (X/X0 in (0, 1])");
+  // Each state writes OUT/state_<X with two decimals>: two states in one
+  // folder would overwrite each other's results.
+  for (size_t k = 1; k < sc.states.size(); ++k)
+    require(state_folder_name(sc.states[k]) != state_folder_name(sc.states[k - 1]), d, "states",
+            "X/X0 = " + std::to_string(sc.states[k]) + " would share the folder " + state_folder_name(sc.states[k]) +
+                " with the state before it; states must differ in their first two decimals");
   const std::string reading = d.choice("reading", {"turgor_controlled", "prescribed_moisture"}, "turgor_controlled");
   sc.drying.reading = reading == "turgor_controlled" ? DryingReading::TurgorControlled
                                                      : DryingReading::PrescribedMoisture;

@@ -337,12 +337,17 @@ SystemMetrics measure_fresh(const State& fresh_state, const std::vector<std::str
 
 }  // namespace
 
-SceneResult run_scene(const Scene& sc, const RunOptions& opt) {
-  const auto t0 = std::chrono::steady_clock::now();
-  fs::create_directories(opt.out_dir);
+State scene_start_state(const Scene& sc) {
   State s = build_state(sc.material, sc.layout);
   s.c.relaxation_time = sc.relaxation_time;
   update_cell_geometry(s);
+  return s;
+}
+
+SceneResult run_scene(const Scene& sc, const RunOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  fs::create_directories(opt.out_dir);
+  State s = scene_start_state(sc);
 
   SceneResult out;
   SystemMetrics fresh;

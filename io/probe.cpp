@@ -5,9 +5,9 @@
 #include <stdexcept>
 
 #include "atomic_file.hpp"
+#include "case_runner.hpp"
 #include "checkpoint.hpp"
 #include "model/effect_power.hpp"
-#include "model/geometry.hpp"
 
 namespace drycell {
 namespace {
@@ -67,10 +67,7 @@ ProbeResult probe_checkpoint(const Scene& sc, const ProbeOptions& opt) {
                              ": must be a positive multiple of [run] check_interval (" +
                              std::to_string(sc.run.check_interval) + ")");
   if (opt.steps <= 0) throw std::runtime_error("--steps must be positive");
-  State base = build_state(sc.material, sc.layout);
-  base.c.relaxation_time = sc.relaxation_time;
-  update_cell_geometry(base);
-  SweepCheckpoint ck = read_checkpoint(opt.run_dir + "/checkpoint.bin", sc, base, true);
+  SweepCheckpoint ck = read_checkpoint(opt.run_dir + "/checkpoint.bin", sc, scene_start_state(sc), true);
   const double x = sc.states[ck.state_index];
   const auto& effects = x >= 1.0 ? sc.effects_fresh : sc.effects_dried;
   Simulation sim(std::move(ck.state), effects);

@@ -70,30 +70,23 @@ void Simulation::step(double dt) {
   compute_rates(dt);
   auto& p = s_.p;
   const int n = p.size();
-  if (half_step_density_) {
-    // Kick, then the velocity rates at x_n with v_{n+1/2}, then drift: the
-    // density advances over [t_n, t_n+1] with the velocity the positions use.
+  // Half-step density: kick first, then the velocity rates at x_n with
+  // v_{n+1/2}, so the density advances over [t_n, t_n+1] with the velocity
+  // the positions use. Lagged: the kick is fused into the drift below.
+  const bool kicked = half_step_density_;
+  if (kicked) {
 #pragma omp parallel for schedule(static) if (n > 4000)
     for (int i = 0; i < n; ++i) p.v.col(i) += dt / p.mass[i] * p.f.col(i);
     for (const auto& e : effects_)
       if (e->velocity_rate()) e->apply(s_, nb_, dt);
+  }
 #pragma omp parallel for schedule(static) if (n > 4000)
-    for (int i = 0; i < n; ++i) {
-      p.x.col(i) += dt * p.v.col(i);
-      if (p.is_fluid(i)) {
-        p.rho2d[i] += dt * p.drho2d[i];
-        p.mass[i] += dt * p.dmass[i];
-      }
-    }
-  } else {
-#pragma omp parallel for schedule(static) if (n > 4000)
-    for (int i = 0; i < n; ++i) {
-      p.v.col(i) += dt / p.mass[i] * p.f.col(i);
-      p.x.col(i) += dt * p.v.col(i);
-      if (p.is_fluid(i)) {
-        p.rho2d[i] += dt * p.drho2d[i];
-        p.mass[i] += dt * p.dmass[i];
-      }
+  for (int i = 0; i < n; ++i) {
+    if (!kicked) p.v.col(i) += dt / p.mass[i] * p.f.col(i);
+    p.x.col(i) += dt * p.v.col(i);
+    if (p.is_fluid(i)) {
+      p.rho2d[i] += dt * p.drho2d[i];
+      p.mass[i] += dt * p.dmass[i];
     }
   }
   // Per-cell sums in index order, then over cells in order: the balance is

@@ -237,6 +237,11 @@ TEST_F(CaseErrors, StatesNotDecreasing) {
   expect_error(error_of(p), p, "drying.states", "decrease");
 }
 
+TEST_F(CaseErrors, StatesSharingAResultFolder) {
+  const fs::path p = write_case(set_line(case_, "states", "states = [1.0, 0.999]"));
+  expect_error(error_of(p), p, "drying.states", "state_1.00");
+}
+
 TEST_F(CaseErrors, CliReportsOneLineAndExitsWithTwo) {
   const fs::path p = write_case(set_line(case_, "dt", "dt = 0"));
   for (const char* cmd : {"check", "run"}) {
