@@ -79,6 +79,7 @@ Material load_material(const std::string& path) {
   m.wall_dry_fraction = cal.number("wall_dry_fraction", 0.0);
   if (m.wall_dry_fraction < 0 || m.wall_dry_fraction >= 1)
     cal.fail("wall_dry_fraction", "must be in [0, 1)");
+  m.osmosis_cell_mean = cal.choice("osmosis_pressure", {"particle", "cell_mean"}, std::string("particle")) == "cell_mean";
   cal.finish();
   top.finish();
   return m;

@@ -35,6 +35,9 @@ struct Material {
   bool resolution_scaling = true; // rescale per-pair constants to other resolutions
   double attraction_range = 1.5;  // attraction acts for r0 < r <= range * r0
   double wall_dry_fraction = 0;   // fraction of wall mass that does not dry away
+  // Osmosis driven by each particle's pressure (eq. A.18 as printed) or by
+  // the cell's mean pressure (decision D25: keeps the fluid masses equal).
+  bool osmosis_cell_mean = false;
 };
 
 }  // namespace drycell

@@ -28,6 +28,8 @@ const std::vector<EffectInfo>& effect_registry() {
       {"wall_wall_repulsion", {}, "LJ repulsion of non-bonded wall particles", make_wall_wall_repulsion},
       {"cell_height", {}, "cell height from wall incompressibility (eqs. A.16, A.17)", make_cell_height},
       {"smoothing_length", {}, "h follows the mean cell diameter (eq. A.12)", make_smoothing_length},
+      {"smoothing_length_fluid_spacing", {}, "h follows the fluid particle spacing (A.12's ~20 neighbours, D17)",
+       make_smoothing_length_fluid_spacing},
       {"pectin", {}, "pectin springs between neighbouring cells (eq. A.21)", make_pectin},
       {"cell_cell_repulsion", {}, "LJ repulsion between walls of different cells (eq. A.22)",
        make_cell_cell_repulsion},
@@ -58,6 +60,9 @@ std::string check_effect_list(const std::vector<std::string>& names, std::string
       if (!seen.count(dep)) return bad(n, "effect '" + n + "' needs '" + dep + "', which is not listed");
   if (seen.count("osmotic_mass_transfer") && seen.count("moisture_removal"))
     return bad("moisture_removal", "effects 'osmotic_mass_transfer' and 'moisture_removal' are two drying readings; list one");
+  if (seen.count("smoothing_length") && seen.count("smoothing_length_fluid_spacing"))
+    return bad("smoothing_length_fluid_spacing",
+               "effects 'smoothing_length' and 'smoothing_length_fluid_spacing' are two laws for h; list one");
   return "";
 }
 

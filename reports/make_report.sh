@@ -95,7 +95,7 @@ rev=$(git -C "$rep" rev-parse --short HEAD 2>/dev/null || echo unknown)
         awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) h[$i] = i; next }
             { v = $h["verdict"]; gsub(/^ +| +$/, "", v); n[v]++; t++
               r = $h["required"]; gsub(/^ +| +$/, "", r); if (v == "FAIL" && (r == "1" || r == "yes" || r == "true")) rf++ }
-            END { printf "checks:        %d   PASS %d   FAIL %d (required %d)   NOT APPLICABLE %d\n", t, n["PASS"], n["FAIL"], rf, n["NOT APPLICABLE"] }' "$ck"
+            END { printf "checks:        %d   PASS %d   FAIL %d (required %d)   INCONCLUSIVE %d   NOT APPLICABLE %d\n", t, n["PASS"], n["FAIL"], rf, n["INCONCLUSIVE"], n["NOT APPLICABLE"] }' "$ck"
     else echo "checks:        checks.csv missing"; fi
     if [ -r "$rn" ]; then
         awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) h[$i] = i; next }

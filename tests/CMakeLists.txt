@@ -21,6 +21,7 @@ add_executable(drycell_tests
   test_accuracy_study.cpp
   test_cli.cpp
   test_probe.cpp
+  test_fluid_spacing.cpp
 )
 target_link_libraries(drycell_tests PRIVATE drycell_validation drycell_accuracy GTest::gtest_main)
 target_compile_definitions(drycell_tests PRIVATE

@@ -131,3 +131,94 @@ TEST(Checks, DirectionWords) {
   EXPECT_TRUE(direction_matches("constant (shape unchanged)", "constant"));
   EXPECT_FALSE(direction_matches("increasing", "decreasing"));
 }
+
+// The moisture check of the paper's protocol: a dried state must hold the
+// water of its X/X0 to +-0.005; under the turgor-controlled reading the same
+// comparison is reported in its own, non-required group.
+TEST(Checks, MoistureHeldPassesMoistureKeptFails) {
+  const Reference ref = load_reference(source_path("reference_data"));
+  auto runs = healthy();
+  for (auto& c : runs) c.reading = "prescribed_moisture";
+  auto cs = run_checks(runs, ref, CheckConfig{});
+  const CheckResult* ok = find(cs, "moisture", "apple_dense_quick");
+  ASSERT_NE(ok, nullptr);
+  EXPECT_EQ(ok->verdict, "PASS") << ok->measured;
+  runs[0].states[2].x_measured = 0.31;  // 0.01 more water than X/X0 = 0.3 names
+  cs = run_checks(runs, ref, CheckConfig{});
+  const CheckResult* bad = find(cs, "moisture", "apple_dense_quick");
+  ASSERT_NE(bad, nullptr);
+  EXPECT_EQ(bad->verdict, "FAIL");
+  EXPECT_NE(bad->measured.find("0.31"), std::string::npos) << bad->measured;
+  runs[0].reading = "turgor_controlled";
+  cs = run_checks(runs, ref, CheckConfig{});
+  const CheckResult* turgor = find(cs, "moisture_turgor", "apple_dense_quick");
+  ASSERT_NE(turgor, nullptr);
+  EXPECT_EQ(turgor->verdict, "FAIL");
+}
+
+// A claim decided by less than the cells' own scatter is INCONCLUSIVE; the
+// same difference with a tight scatter is PASS, and reversed beyond it FAIL.
+TEST(Checks, ClaimWithinTheNoiseIsInconclusive) {
+  const Reference ref = load_reference(source_path("reference_data"));
+  auto scatter = [](std::vector<CaseRun>& runs, double sd) {
+    for (auto& c : runs)
+      for (auto& s : c.states) {
+        s.cell_norm["A/A0"].clear();
+        for (int k = 0; k < 39; ++k) s.cell_norm["A/A0"].push_back(s.A + sd * ((k % 2) ? 1 : -1));
+      }
+  };
+  auto runs = healthy();  // apple dense 0.65, porous05 0.685 at X/X0 = 0.3: 0.035 apart
+  scatter(runs, 0.2);     // standard error 0.032 a tissue: margin 0.091
+  auto c1 = find(run_checks(runs, ref, CheckConfig{}), "claim", "apple tissues");
+  ASSERT_NE(c1, nullptr);
+  EXPECT_EQ(c1->verdict, "INCONCLUSIVE") << c1->measured;
+  scatter(runs, 0.01);  // margin 0.0045
+  c1 = find(run_checks(runs, ref, CheckConfig{}), "claim", "apple tissues");
+  EXPECT_EQ(c1->verdict, "PASS") << c1->measured;
+  for (auto& c : runs)
+    if (c.material == "apple" && c.variant != "dense") c.states[2].A = 0.55;  // porous shrink more
+  scatter(runs, 0.01);
+  c1 = find(run_checks(runs, ref, CheckConfig{}), "claim", "apple tissues");
+  EXPECT_EQ(c1->verdict, "FAIL") << c1->measured;
+}
+
+// The margin is the larger of the scatter and the resolution term: a
+// difference that moves more than itself with resolution decides nothing.
+TEST(Checks, ResolutionChangeSetsTheMargin) {
+  EXPECT_EQ(judge(0.05, noise_margin(0, 0, 0.2 * 0.7)), "INCONCLUSIVE");
+  EXPECT_EQ(judge(0.05, noise_margin(0, 0, 0.01)), "PASS");
+  EXPECT_EQ(judge(-0.05, noise_margin(0.001, 0.001, 0.01)), "FAIL");
+  EXPECT_EQ(combine({"PASS", "INCONCLUSIVE"}), "INCONCLUSIVE");
+  EXPECT_EQ(combine({"PASS", "INCONCLUSIVE", "FAIL"}), "FAIL");
+  EXPECT_EQ(combine({}), "NOT APPLICABLE");
+}
+
+// The literature end point (X/X0 = 0.01) is compared on the measured-X/X0
+// curve: inside the sweep by interpolation, beyond it by the stated linear
+// extrapolation, flagged; it can pass and fail.
+TEST(Checks, EndpointInterpolatesOrExtrapolatesOnMeasuredMoisture) {
+  CaseRun c = tissue("apple", "dense", 0.5);  // A/A0 1, 0.8, 0.65 at 1, 0.6, 0.3
+  const auto A = [](const StateRow& r) { return r.A; };
+  EndpointValue in = value_at_moisture(c, A, 0.45);
+  EXPECT_FALSE(in.extrapolated);
+  EXPECT_NEAR(in.value, 0.725, 1e-12);
+  EndpointValue out = value_at_moisture(c, A, 0.01);
+  EXPECT_TRUE(out.extrapolated);
+  EXPECT_NEAR(out.value, 0.65 + 0.5 * (0.01 - 0.3), 1e-12);
+  c.states[2].x_measured = 0.45;  // the state held more water than named: the curve is read where it is
+  EXPECT_NEAR(value_at_moisture(c, A, 0.45).value, 0.65, 1e-12);
+  const Reference ref = load_reference(source_path("reference_data"));
+  auto runs = healthy();
+  auto cs = run_checks(runs, ref, CheckConfig{});
+  bool pass = false, fail = false;
+  for (const auto& r : cs)
+    if (r.group == "endpoint" && r.subject == "apple tissue") {
+      EXPECT_NE(r.reason.find("EXTRAPOLATED"), std::string::npos);
+      pass = pass || r.verdict == "PASS";
+      fail = fail || r.verdict == "FAIL";
+    }
+  // Extrapolated A/A0 0.505-0.60 against 0.40: FAIL; R/R0 0.93 against 1.05: FAIL;
+  // C/C0 0.965 against 1.00 within 0.05: PASS.
+  EXPECT_TRUE(pass);
+  EXPECT_TRUE(fail);
+}

@@ -1,7 +1,7 @@
 add_library(drycell_validation STATIC results.cpp reference.cpp checks.cpp runner.cpp report_data.cpp)
 target_include_directories(drycell_validation PUBLIC ${CMAKE_SOURCE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(drycell_validation PUBLIC drycell_io Threads::Threads)
+target_link_libraries(drycell_validation PUBLIC drycell_io Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
 add_executable(drycell-validate main.cpp)
 target_link_libraries(drycell-validate PRIVATE drycell_validation drycell_accuracy CLI11::CLI11)
 target_compile_definitions(drycell-validate PRIVATE DRYCELL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -23,12 +23,18 @@ struct Builder {
   int n = 0;
   void add(const std::string& group, const std::string& check, const std::string& subject, bool applicable, bool pass,
            const std::string& measured, const std::string& expected, const std::string& tol, const std::string& reason) {
+    add_verdict(group, check, subject, !applicable ? "NOT APPLICABLE" : (pass ? "PASS" : "FAIL"), measured, expected,
+                tol, reason);
+  }
+  void add_verdict(const std::string& group, const std::string& check, const std::string& subject,
+                   const std::string& verdict, const std::string& measured, const std::string& expected,
+                   const std::string& tol, const std::string& reason) {
     CheckResult r;
     r.id = group + "-" + std::to_string(++n);
     r.group = group;
     r.check = check;
     r.subject = subject;
-    r.verdict = !applicable ? "NOT APPLICABLE" : (pass ? "PASS" : "FAIL");
+    r.verdict = verdict;
     r.measured = measured;
     r.expected = expected;
     r.tolerance = tol;
@@ -84,7 +90,91 @@ double change_over(const CaseRun& c, const Metric& m, double x_min, bool final_s
   return m(*rows.back()) - m(*rows.front());
 }
 
+// Standard error of the mean over the finite entries (NaN below two).
+double standard_error(const std::vector<double>& v) {
+  double s = 0, s2 = 0;
+  int n = 0;
+  for (double x : v)
+    if (std::isfinite(x)) s += x, s2 += x * x, ++n;
+  if (n < 2) return NAN;
+  const double mean = s / n, var = std::max(0.0, (s2 - n * mean * mean) / (n - 1));
+  return std::sqrt(var / n);
+}
+
+// The scatter behind a tissue mean at state x: per cell for the cell
+// metrics, per pore for the pore metric (0 where there is one sample only,
+// a single cell: then only the resolution term can give a margin).
+double scatter_of(const CaseRun* c, double x, const std::string& metric) {
+  const StateRow* r = c->at(x);
+  if (!r) return NAN;
+  if (metric == "pore A/A0") return standard_error(r->pore_A_norm_each);
+  const auto it = r->cell_norm.find(metric);
+  return it == r->cell_norm.end() ? NAN : standard_error(it->second);
+}
+
+// The same case at another resolution in these runs, at the same state:
+// how far the metric moves with resolution is noise a claim must exceed.
+double resolution_spread(const std::vector<CaseRun>& runs, const CaseRun* c, double x, const Metric& m) {
+  const StateRow* r = c->at(x);
+  if (!r || !r->equilibrium) return 0;
+  double spread = 0;
+  for (const auto& o : runs)
+    if (&o != c && o.material == c->material && o.scene == c->scene && o.variant == c->variant &&
+        o.resolution != c->resolution)
+      if (const StateRow* q = o.at(x); q && q->equilibrium) spread = std::max(spread, std::abs(m(*q) - m(*r)));
+  return spread;
+}
+
 }  // namespace
+
+EndpointValue value_at_moisture(const CaseRun& c, const std::function<double(const StateRow&)>& m, double x) {
+  std::vector<std::pair<double, double>> pts;  // (measured X/X0, value), equilibrium states, in sweep order
+  for (const auto& s : c.states)
+    if (s.equilibrium && std::isfinite(s.x_measured) && std::isfinite(m(s))) pts.emplace_back(s.x_measured, m(s));
+  EndpointValue out;
+  if (pts.size() < 2) return out;
+  for (size_t k = 1; k < pts.size(); ++k) {
+    const auto [x0, v0] = pts[k - 1];
+    const auto [x1, v1] = pts[k];
+    if ((x - x0) * (x - x1) <= 0 && x0 != x1) {
+      out.value = v0 + (v1 - v0) * (x - x0) / (x1 - x0);
+      return out;
+    }
+  }
+  const auto [xa, va] = pts[pts.size() - 2];
+  const auto [xb, vb] = pts.back();
+  if (xa == xb || x > xb) return out;
+  out.value = vb + (vb - va) * (x - xb) / (xb - xa);
+  out.extrapolated = true;
+  out.from_x = xb;
+  return out;
+}
+
+Margin noise_margin(double scatter_a, double scatter_b, double resolution) {
+  Margin mg;
+  const double a = std::isfinite(scatter_a) ? scatter_a : 0, b = std::isfinite(scatter_b) ? scatter_b : 0;
+  mg.scatter = 2.0 * std::sqrt(a * a + b * b);
+  mg.resolution = resolution;
+  mg.value = std::max(mg.scatter, mg.resolution);
+  return mg;
+}
+
+std::string judge(double excess, const Margin& m) {
+  if (!std::isfinite(excess)) return "NOT APPLICABLE";
+  if (std::abs(excess) <= m.value) return "INCONCLUSIVE";
+  return excess > 0 ? "PASS" : "FAIL";
+}
+
+std::string combine(const std::vector<std::string>& verdicts) {
+  if (verdicts.empty()) return "NOT APPLICABLE";
+  bool inc = false, na = false;
+  for (const auto& v : verdicts) {
+    if (v == "FAIL") return "FAIL";
+    inc = inc || v == "INCONCLUSIVE";
+    na = na || v == "NOT APPLICABLE";
+  }
+  return inc ? "INCONCLUSIVE" : (na ? "NOT APPLICABLE" : "PASS");
+}
 
 std::string direction(double change, double flat) {
   if (!std::isfinite(change)) return "unknown";
@@ -152,6 +242,10 @@ std::vector<CheckResult> run_checks(const std::vector<CaseRun>& runs, const Refe
           mb <= cfg.mass_balance_tol, "max abs error " + fmt(mb), "0", fmt(cfg.mass_balance_tol),
           "the integrator adds exactly what it integrates: anything above round-off is lost or created mass");
 
+    // The moisture the dried cells hold. Under prescribed moisture (the
+    // paper's protocol) it must be the nominal X/X0: every other verdict is
+    // read against it. Under the turgor-controlled reading it follows from
+    // the mechanics; the same comparison is a finding there (own group).
     double wm = 0;
     std::string at = "-";
     bool any = false;
@@ -159,11 +253,15 @@ std::vector<CheckResult> run_checks(const std::vector<CaseRun>& runs, const Refe
       if (s.x_nominal >= 1.0 || !s.equilibrium) continue;
       any = true;
       const double d = s.x_measured - s.x_nominal;
-      if (std::abs(d) > std::abs(wm)) wm = d, at = "X/X0=" + fmt(s.x_nominal) + " measured " + fmt(s.x_measured);
+      if (std::abs(d) > std::abs(wm) || !std::isfinite(d)) wm = d, at = "X/X0=" + fmt(s.x_nominal) + " measured " + fmt(s.x_measured, 4);
     }
-    b.add("moisture", "measured X/X0 (fluid mass) close to the nominal state", c.name, any,
-          std::abs(wm) <= cfg.moisture_tol, "worst " + fmt(wm) + " (" + at + ")", "nominal", "+-" + fmt(cfg.moisture_tol),
-          "the turgor-controlled reading lets the cell keep the water the mechanics allows (MODEL.md 8)");
+    const bool prescribed = c.reading != "turgor_controlled";
+    b.add(prescribed ? "moisture" : "moisture_turgor",
+          "measured X/X0 (fluid mass / fresh fluid mass) equals the nominal state", c.name, any,
+          std::abs(wm) <= cfg.moisture_tol, "worst " + fmt(wm) + " (" + at + ")", "nominal",
+          "+-" + fmt(cfg.moisture_tol),
+          prescribed ? "the paper's moisture-content approach: a dried state holds the water of its X/X0"
+                     : "turgor-controlled reading: the cell keeps the water the mechanics allows (a finding, not required)");
   }
 
   // --- Literature: directions --------------------------------------------
@@ -232,20 +330,23 @@ std::vector<CheckResult> run_checks(const std::vector<CaseRun>& runs, const Refe
       auto cs = select(runs, p.material, scene);
       if (cs.empty()) continue;
       std::string measured;
-      double xmin = 1;
+      std::vector<std::string> verdicts;
+      bool extrapolated = false;
       for (const auto* c : cs) {
-        const StateRow* l = nullptr;
-        for (const auto& s : c->states)
-          if (s.equilibrium) l = &s;
-        if (!l) continue;
-        xmin = std::min(xmin, l->x_nominal);
-        measured += (measured.empty() ? "" : "; ") + c->variant + " " + fmt(mit->second(*l), 3) + "@" + fmt(l->x_nominal, 2);
+        const EndpointValue e = value_at_moisture(*c, mit->second, p.x);
+        if (!std::isfinite(e.value)) continue;
+        extrapolated = extrapolated || e.extrapolated;
+        verdicts.push_back(std::abs(e.value - p.value) <= cfg.endpoint_band ? "PASS" : "FAIL");
+        measured += (measured.empty() ? "" : "; ") + c->variant + " " + fmt(e.value, 3) +
+                    (e.extrapolated ? " (extrapolated from X/X0 " + fmt(e.from_x, 3) + ")" : "");
       }
-      const bool reach = xmin <= p.x + 0.05;
-      b.add("endpoint", p.quantity + " at X/X0=" + fmt(p.x) + " against " + p.source, p.material + " " + scene, reach,
-            false, measured.empty() ? "no equilibrium states" : measured, fmt(p.value) + " (" + p.kind + ")", "+-0.05",
-            reach ? "stated as 'about': +-0.05 allowed"
-                  : "the model sweep ends at X/X0=" + fmt(xmin) + "; the point is at " + fmt(p.x) + ": no comparison without extrapolation");
+      b.add_verdict("endpoint", p.quantity + " at X/X0=" + fmt(p.x) + " against " + p.source,
+                    p.material + " " + scene, combine(verdicts), measured.empty() ? "no equilibrium states" : measured,
+                    fmt(p.value) + " (" + p.kind + ")", "+-" + fmt(cfg.endpoint_band),
+                    extrapolated ? "EXTRAPOLATED: the sweep ends above X/X0=" + fmt(p.x) +
+                                       "; linear in measured X/X0 through its last two equilibrium states"
+                                 : "interpolated linearly in measured X/X0; stated as 'about': +-" +
+                                       fmt(cfg.endpoint_band));
     }
   }
 
@@ -277,6 +378,11 @@ std::vector<CheckResult> run_checks(const std::vector<CaseRun>& runs, const Refe
   }
 
   // --- The paper's claims about its model ---------------------------------
+  // Each claim compares means at the lowest state every case compared
+  // reached; the difference must exceed the noise margin (noise_margin:
+  // cell or pore scatter, or the same comparison at another resolution), or
+  // the verdict is INCONCLUSIVE. X/X0 is nominal here and held by the cells
+  // under prescribed moisture (the moisture check says whether it is).
   auto value_at = [](const CaseRun* c, double x, const Metric& m) {
     const StateRow* r = c->at(x);
     return r && r->equilibrium ? m(*r) : NAN;
@@ -289,6 +395,24 @@ std::vector<CheckResult> run_checks(const std::vector<CaseRun>& runs, const Refe
       if (k == id) return t;
     return std::string("claim ") + std::to_string(id);
   };
+  // "a exceeds b" for one metric, with its margin, as text and verdict.
+  struct Comparison {
+    std::string verdict, text;
+    double margin = 0;
+  };
+  auto exceeds = [&](const CaseRun* a, const CaseRun* b, double x, const Metric& m, const std::string& name) {
+    Comparison cmp;
+    const double va = value_at(a, x, m), vb = value_at(b, x, m);
+    const double res = std::max(resolution_spread(runs, a, x, m), resolution_spread(runs, b, x, m));
+    const Margin mg = noise_margin(scatter_of(a, x, name), scatter_of(b, x, name), res);
+    cmp.verdict = judge(va - vb, mg);
+    cmp.margin = mg.value;
+    cmp.text = a->variant + " " + fmt(va, 4) + " vs " + b->variant + " " + fmt(vb, 4) + " (margin " + fmt(mg.value, 2) +
+               ": " + cmp.verdict + ")";
+    return cmp;
+  };
+  const std::string margin_text = "difference beyond 2 x combined standard error over cells (pores), or beyond the "
+                                  "same difference's change with resolution; else INCONCLUSIVE";
   for (const std::string mat : {"apple", "grape"}) {
     auto dense = select(runs, mat, "tissue", "dense");
     auto porous = select(runs, mat, "tissue", "porous");
@@ -296,105 +420,132 @@ std::vector<CheckResult> run_checks(const std::vector<CaseRun>& runs, const Refe
     both.insert(both.end(), porous.begin(), porous.end());
     const double x = lowest_common(both);
     const std::string at = "at X/X0=" + fmt(x);
-    // Claim 1
+    const bool dried = x > 0 && x < 1;
+    // Claim 1: every porous tissue keeps more area than the dense one.
     {
-      bool ok = !dense.empty() && !porous.empty() && x > 0 && x < 1;
+      std::vector<std::string> v;
       std::string m;
-      if (ok) {
-        const double d = value_at(dense[0], x, A);
-        m = "dense " + fmt(d);
+      if (dried && !dense.empty())
         for (const auto* c : porous) {
-          const double v = value_at(c, x, A);
-          m += "; " + c->variant + " " + fmt(v);
-          ok = ok && v > d;
+          const Comparison cmp = exceeds(c, dense[0], x, A, "A/A0");
+          v.push_back(cmp.verdict);
+          m += (m.empty() ? "" : "; ") + cmp.text;
         }
-      }
-      b.add("claim", claim_text(1), mat + " tissues " + at, !dense.empty() && !porous.empty() && x > 0 && x < 1, ok,
-            m.empty() ? "-" : m, "every porous A/A0 > dense", "strict", "paper conclusion 1");
+      b.add_verdict("claim", claim_text(1), mat + " tissues " + at, combine(v), m.empty() ? "-" : m,
+                    "every porous A/A0 > dense", margin_text, "paper conclusion 1");
     }
-    // Claim 2 and 3
+    // Claim 2: every pore shrinks (pore A/A0 below 1 beyond its scatter).
+    const CaseRun *lo = nullptr, *hi = nullptr;
+    for (const auto* c : porous) {
+      if (!lo || c->variant < lo->variant) lo = c;
+      if (!hi || c->variant > hi->variant) hi = c;
+    }
     {
-      bool ok = !porous.empty() && x > 0 && x < 1;
+      std::vector<std::string> v;
       std::string m;
-      for (const auto* c : porous) {
-        const double v = value_at(c, x, pore);
-        m += (m.empty() ? "" : "; ") + c->variant + " " + fmt(v);
-        ok = ok && v < 1.0;
+      if (dried)
+        for (const auto* c : porous) {
+          const double val = value_at(c, x, pore);
+          const Margin mg = noise_margin(scatter_of(c, x, "pore A/A0"), 0, resolution_spread(runs, c, x, pore));
+          v.push_back(judge(1.0 - val, mg));
+          m += (m.empty() ? "" : "; ") + c->variant + " " + fmt(val, 4) + " (margin " + fmt(mg.value, 2) + ")";
+        }
+      b.add_verdict("claim", claim_text(2), mat + " porous tissues " + at, combine(v), m.empty() ? "-" : m,
+                    "pore A/A0 < 1", margin_text, "paper conclusion 2");
+    }
+    // Claim 3: pores of the most porous tissue shrink less than those of the least.
+    {
+      const bool app = dried && lo && hi && lo != hi;
+      const Comparison cmp = app ? exceeds(hi, lo, x, pore, "pore A/A0") : Comparison{"NOT APPLICABLE", "-", 0};
+      b.add_verdict("claim", claim_text(3), mat + " " + at, cmp.verdict, cmp.text,
+                    "pore A/A0 higher at higher porosity", margin_text, "paper conclusion 3");
+    }
+    // Claim 5: porosity falls, fastest in the least porous tissue. Porosity
+    // is one number a tissue; its scatter is taken as the pore-area scatter
+    // relative to the mean pore area.
+    {
+      std::vector<std::string> v;
+      std::string m;
+      auto por_scatter = [&](const CaseRun* c) {
+        const double mean = value_at(c, x, pore);
+        return value_at(c, x, por) * scatter_of(c, x, "pore A/A0") / mean;
+      };
+      if (dried && lo && hi && lo != hi) {
+        for (const auto* c : porous) {
+          const Margin mg = noise_margin(por_scatter(c), 0, resolution_spread(runs, c, x, por));
+          v.push_back(judge(1.0 - value_at(c, x, por), mg));
+          m += (m.empty() ? "" : "; ") + c->variant + " " + fmt(value_at(c, x, por), 4);
+        }
+        const Margin mg = noise_margin(por_scatter(lo), por_scatter(hi),
+                                       std::max(resolution_spread(runs, lo, x, por), resolution_spread(runs, hi, x, por)));
+        const double d = value_at(hi, x, por) - value_at(lo, x, por);
+        v.push_back(judge(d, mg));
+        m += "; " + hi->variant + " - " + lo->variant + " " + fmt(d, 2) + " (margin " + fmt(mg.value, 2) + ")";
       }
-      b.add("claim", claim_text(2), mat + " porous tissues " + at, !porous.empty() && x > 0 && x < 1, ok,
-            m.empty() ? "-" : m, "pore A/A0 < 1", "strict", "paper conclusion 2");
-      const CaseRun *lo = nullptr, *hi = nullptr;
-      for (const auto* c : porous) {
-        if (!lo || c->variant < lo->variant) lo = c;
-        if (!hi || c->variant > hi->variant) hi = c;
-      }
-      const bool app3 = lo && hi && lo != hi && x > 0 && x < 1;
-      const double vlo = app3 ? value_at(lo, x, pore) : NAN, vhi = app3 ? value_at(hi, x, pore) : NAN;
-      b.add("claim", claim_text(3), mat + " " + at, app3, vhi > vlo,
-            app3 ? hi->variant + " " + fmt(vhi) + " vs " + lo->variant + " " + fmt(vlo) : "-",
-            "pore A/A0 higher at higher porosity", "strict", "paper conclusion 3");
-      // Claim 5
-      bool ok5 = app3;
-      std::string m5;
-      for (const auto* c : porous) {
-        const double v = value_at(c, x, por);
-        m5 += (m5.empty() ? "" : "; ") + c->variant + " " + fmt(v);
-        ok5 = ok5 && v < 1.0;
-      }
-      const double plo = app3 ? value_at(lo, x, por) : NAN, phi = app3 ? value_at(hi, x, por) : NAN;
-      ok5 = ok5 && plo < phi;
-      b.add("claim", claim_text(5), mat + " " + at, app3, ok5, m5.empty() ? "-" : m5,
-            "porosity/porosity0 < 1, lowest for the least porous", "strict", "paper conclusion 5");
-      // Claim 7
-      double pmin = 1e9, pmax = -1e9;
+      b.add_verdict("claim", claim_text(5), mat + " " + at, combine(v), m.empty() ? "-" : m,
+                    "porosity/porosity0 < 1, lowest for the least porous", margin_text, "paper conclusion 5");
+    }
+    // Claim 7: the perimeter hardly depends on porosity (spread below 2 points).
+    {
+      double pmin = 1e9, pmax = -1e9, worst_scatter = 0;
       for (const auto* c : both) {
         const double v = value_at(c, x, P);
         if (std::isfinite(v)) pmin = std::min(pmin, v), pmax = std::max(pmax, v);
+        const double sc = scatter_of(c, x, "P/P0");
+        if (std::isfinite(sc)) worst_scatter = std::max(worst_scatter, sc);
       }
-      const bool app7 = both.size() >= 2 && x > 0 && x < 1 && pmax >= pmin;
-      b.add("claim", claim_text(7), mat + " tissues " + at, app7, pmax - pmin <= cfg.perimeter_spread,
-            app7 ? "P/P0 spread " + fmt(pmax - pmin) + " (" + fmt(pmin) + " to " + fmt(pmax) + ")" : "-",
-            "spread across porosities", fmt(cfg.perimeter_spread),
-            "'hardly affected': 2 points, small against the ~15 % perimeter drop expected at X/X0=0.3 (MODEL.md 11)");
+      const bool app = both.size() >= 2 && dried && pmax >= pmin;
+      const Margin mg = noise_margin(worst_scatter, worst_scatter, 0);
+      b.add_verdict("claim", claim_text(7), mat + " tissues " + at,
+                    app ? judge(cfg.perimeter_spread - (pmax - pmin), mg) : "NOT APPLICABLE",
+                    app ? "P/P0 spread " + fmt(pmax - pmin) + " (" + fmt(pmin) + " to " + fmt(pmax) + "; margin " +
+                              fmt(mg.value, 2) + ")"
+                        : "-",
+                    "spread across porosities below " + fmt(cfg.perimeter_spread), margin_text,
+                    "'hardly affected': 2 points, small against the ~15 % perimeter drop expected at X/X0=0.3");
     }
   }
-  // Claim 4: grape shrinks more than apple, variant by variant.
+  // Claim 4: grape shrinks more than apple, case by case.
   {
+    std::vector<std::string> v;
     std::string m;
-    bool ok = true, app = false;
     for (const auto& g : runs) {
       if (g.material != "grape") continue;
       for (const auto& a : runs) {
         if (a.material != "apple" || a.scene != g.scene || a.variant != g.variant || a.resolution != g.resolution) continue;
         const double x = lowest_common({&a, &g});
         if (!(x > 0 && x < 1)) continue;
-        app = true;
-        const double va = value_at(&a, x, A), vg = value_at(&g, x, A);
-        ok = ok && vg < va;
-        m += (m.empty() ? "" : "; ") + g.scene.substr(0, 6) + " " + g.variant + " grape " + fmt(vg) + " apple " + fmt(va);
+        const Comparison cmp = exceeds(&a, &g, x, A, "A/A0");
+        v.push_back(cmp.verdict);
+        m += (m.empty() ? "" : "; ") + g.scene.substr(0, 6) + " " + g.variant + " @" + fmt(x) + ": apple " +
+             fmt(value_at(&a, x, A), 4) + " grape " + fmt(value_at(&g, x, A), 4) + " (" + cmp.verdict + ")";
       }
     }
-    b.add("claim", claim_text(4), "grape vs apple, same case, lowest common state", app, ok, m.empty() ? "-" : m,
-          "grape A/A0 < apple A/A0", "strict", "paper conclusion 4 (higher a/b in grape)");
+    b.add_verdict("claim", claim_text(4), "grape vs apple, same case, lowest common state", combine(v),
+                  m.empty() ? "-" : m, "grape A/A0 < apple A/A0", margin_text, "paper conclusion 4 (higher a/b in grape)");
   }
-  // Claim 6: apple dense tissue directions.
+  // Claim 6: apple dense tissue directions, each change against its cell scatter.
   {
     auto dense = select(runs, "apple", "tissue", "dense");
-    const bool app = !dense.empty();
+    std::vector<std::string> v;
     std::string m;
-    bool ok = app;
-    const std::vector<std::pair<std::string, std::string>> want = {
-        {"A/A0", "decreasing"}, {"D/D0", "decreasing"}, {"P/P0", "decreasing"},
-        {"R/R0", "decreasing"}, {"C/C0", "decreasing"}, {"EL/EL0", "increasing"}};
-    if (app)
-      for (const auto& [q, d] : want) {
+    const std::vector<std::pair<std::string, double>> want = {{"A/A0", -1}, {"D/D0", -1}, {"P/P0", -1},
+                                                              {"R/R0", -1}, {"C/C0", -1}, {"EL/EL0", +1}};
+    if (!dense.empty())
+      for (const auto& [q, sign] : want) {
         const double ch = change_over(*dense[0], metrics().at(q), 0, false);
-        const std::string got = direction(ch, 0.0);
-        ok = ok && got == d;
-        m += (m.empty() ? "" : "; ") + q + " " + fmt(ch, 2);
+        const StateRow* last = nullptr;
+        for (const auto& s : dense[0]->states)
+          if (s.equilibrium) last = &s;
+        const double sc = last ? scatter_of(dense[0], last->x_nominal, q) : NAN;
+        const Margin mg = noise_margin(sc, 0, 0);
+        const std::string vq = judge(sign * ch, mg);
+        v.push_back(vq);
+        m += (m.empty() ? "" : "; ") + q + " " + fmt(ch, 2) + " (" + vq + ")";
       }
-    b.add("claim", claim_text(6), "apple dense tissue", app, ok, m.empty() ? "-" : m,
-          "A D P R C decrease, EL increases", "sign of the change", "paper section 4.1");
+    b.add_verdict("claim", claim_text(6), "apple dense tissue", combine(v), m.empty() ? "-" : m,
+                  "A D P R C decrease, EL increases", "change beyond 2 x standard error over cells at the last state",
+                  "paper section 4.1");
   }
   return out;
 }

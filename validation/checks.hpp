@@ -1,6 +1,9 @@
 #pragma once
-// The validation checks. Each result is PASS, FAIL or NOT APPLICABLE with
+// The validation checks. Each result is PASS, FAIL, INCONCLUSIVE (a claim
+// decided by less than the runs' own noise) or NOT APPLICABLE with
 // the measured number, what it was compared with, the tolerance and why.
+#include <cmath>
+#include <functional>
 #include <set>
 #include <string>
 #include <vector>
@@ -18,7 +21,8 @@ struct CheckResult {
 struct CheckConfig {
   std::set<std::string> required;  // groups whose FAIL fails the profile
   double consistency_tol = 0.03;   // the paper's +-3 %
-  double moisture_tol = 0.05;      // |measured - nominal X/X0|
+  double moisture_tol = 0.005;     // |measured - nominal X/X0| (issue 13: +-0.005)
+  double endpoint_band = 0.05;     // literature end points stated as "about"
   double flat = 0.02;              // a change below this counts as "constant"
   double perimeter_spread = 0.02;  // claim 7: "hardly affected"
   double mass_balance_tol = 1e-9;
@@ -26,6 +30,31 @@ struct CheckConfig {
 };
 
 std::vector<CheckResult> run_checks(const std::vector<CaseRun>& runs, const Reference& ref, const CheckConfig& cfg);
+
+// A claim's noise margin: twice the combined standard error of the two
+// means compared (cells or pores of each tissue: about 95 %), or the change
+// of the same comparison between two resolutions of the case, whichever is
+// larger. A difference within it decides nothing.
+struct Margin {
+  double scatter = 0, resolution = 0, value = 0;
+};
+Margin noise_margin(double scatter_a, double scatter_b, double resolution);
+// PASS when excess (the claimed difference, positive when the claim holds)
+// is beyond the margin, FAIL when it is beyond it the other way, else
+// INCONCLUSIVE; NOT APPLICABLE for NaN.
+std::string judge(double excess, const Margin& m);
+// The verdict of several sub-comparisons: any FAIL fails, then any
+// INCONCLUSIVE, then any NOT APPLICABLE, else PASS.
+std::string combine(const std::vector<std::string>& verdicts);
+
+// A metric at moisture x on the case's measured-X/X0 curve (equilibrium
+// states): interpolated between the two states around x, or extrapolated
+// linearly through the last two when the sweep ends above x (flagged).
+struct EndpointValue {
+  double value = NAN, from_x = NAN;
+  bool extrapolated = false;
+};
+EndpointValue value_at_moisture(const CaseRun& c, const std::function<double(const StateRow&)>& m, double x);
 
 // Direction of a change over drying: "decreasing", "increasing" or "constant".
 std::string direction(double change, double flat);

@@ -137,10 +137,11 @@ std::string stability_csv(const std::vector<std::pair<CaseRun, std::string>>& rs
 
 std::string summary_md(const std::vector<CaseRun>& runs, const std::vector<CheckResult>& cs, const ReportOptions& opt) {
   std::ostringstream o;
-  int pass = 0, fail = 0, na = 0, req_fail = 0;
+  int pass = 0, fail = 0, inc = 0, na = 0, req_fail = 0;
   for (const auto& c : cs) {
     if (c.verdict == "PASS") ++pass;
     else if (c.verdict == "FAIL") ++fail, req_fail += c.required ? 1 : 0;
+    else if (c.verdict == "INCONCLUSIVE") ++inc;
     else ++na;
   }
   std::time_t now = std::time(nullptr);
@@ -150,7 +151,8 @@ std::string summary_md(const std::vector<CaseRun>& runs, const std::vector<Check
   o << "Made " << date << " by git revision " << git_revision() << " in " << std::fixed << std::setprecision(0)
     << opt.wall_time << " s. Figures: `validation.pdf` and the PNGs beside this file.\n\n";
   o << "**Verdict: " << (req_fail ? "FAIL" : "PASS") << "** - " << pass << " PASS, " << fail << " FAIL (" << req_fail
-    << " of them required), " << na << " NOT APPLICABLE. Required groups fail the profile; the others\n"
+    << " of them required), " << inc << " INCONCLUSIVE (a difference within the runs' own noise), " << na
+    << " NOT APPLICABLE. Required groups fail the profile; the others\n"
     << "(literature and the paper's claims) are findings about the model, reported with their numbers.\n\n";
   o << "| id | check | subject | verdict | measured | expected | tolerance | required |\n|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : cs)

@@ -3,7 +3,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
+#include <nlohmann/json.hpp>
 #include "fccp.hpp"
 #include <sstream>
 #include <stdexcept>
@@ -40,12 +42,16 @@ double num(const std::string& s) { return s.empty() ? NAN : std::strtod(s.c_str(
 
 void read_cells(const std::string& path, StateRow& row) {
   if (!std::filesystem::exists(path)) return;  // unstable states write no cells.csv
-  io::CSVReader<7, io::trim_chars<' '>, io::no_quote_escape<','>> in(path);
-  in.read_header(io::ignore_extra_column, "consistency_interior_mean", "A_m2", "P_m", "D_m", "R", "EL", "C");
-  std::string c, A, P, D, R, EL, C;
+  io::CSVReader<13, io::trim_chars<' '>, io::no_quote_escape<','>> in(path);
+  in.read_header(io::ignore_extra_column, "consistency_interior_mean", "A_m2", "P_m", "D_m", "R", "EL", "C",
+                 "A_over_A0", "P_over_P0", "D_over_D0", "R_over_R0", "EL_over_EL0", "C_over_C0");
+  std::string c, A, P, D, R, EL, C, An, Pn, Dn, Rn, ELn, Cn;
   int n = 0;
-  while (in.read_row(c, A, P, D, R, EL, C)) {
+  while (in.read_row(c, A, P, D, R, EL, C, An, Pn, Dn, Rn, ELn, Cn)) {
     row.cell_consistency.push_back(num(c));
+    row.cell_norm["A/A0"].push_back(num(An)), row.cell_norm["P/P0"].push_back(num(Pn));
+    row.cell_norm["D/D0"].push_back(num(Dn)), row.cell_norm["R/R0"].push_back(num(Rn));
+    row.cell_norm["EL/EL0"].push_back(num(ELn)), row.cell_norm["C/C0"].push_back(num(Cn));
     row.mean_A_um2 += num(A) * 1e12, row.mean_P_um += num(P) * 1e6, row.mean_D_um += num(D) * 1e6;
     row.mean_R += num(R), row.mean_EL += num(EL), row.mean_C += num(C);
     ++n;
@@ -54,6 +60,22 @@ void read_cells(const std::string& path, StateRow& row) {
     row.mean_A_um2 /= n, row.mean_P_um /= n, row.mean_D_um /= n;
     row.mean_R /= n, row.mean_EL /= n, row.mean_C /= n;
   }
+}
+
+// The reading and the pore areas from a state's summary.json (absent for an
+// unstable state: then nothing is read).
+void read_state_summary(const std::string& path, StateRow& row, std::string& reading) {
+  std::ifstream f(path);
+  if (!f) return;
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(f);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(path + ": not valid JSON (" + e.what() + ")");
+  }
+  if (j.contains("reading") && j["reading"].is_string()) reading = j["reading"].get<std::string>();
+  if (j.contains("tissue") && j["tissue"].contains("pores"))
+    for (const auto& p : j["tissue"]["pores"]) row.pore_A_m2.push_back(p.value("A_m2", NAN));
 }
 
 }  // namespace
@@ -94,8 +116,17 @@ void read_results(CaseRun& run) {
     r.stop_reason = f[27];
     r.particles = std::atol(f[28].c_str()), r.cells = std::atol(f[29].c_str());
     r.diagnostic = f[30];
-    read_cells(run.folder + "/" + state_dir_name(r.x_nominal) + "/cells.csv", r);
+    const std::string dir = run.folder + "/" + state_dir_name(r.x_nominal);
+    read_cells(dir + "/cells.csv", r);
+    read_state_summary(dir + "/summary.json", r, run.reading);
     run.states.push_back(std::move(r));
+  }
+  // Each pore against its own fresh area.
+  if (!run.states.empty() && run.states.front().x_nominal >= 1.0) {
+    const auto& fresh = run.states.front().pore_A_m2;
+    for (auto& r : run.states)
+      if (r.pore_A_m2.size() == fresh.size())
+        for (size_t k = 0; k < fresh.size(); ++k) r.pore_A_norm_each.push_back(r.pore_A_m2[k] / fresh[k]);
   }
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // What the validation reads back from run folders (it never re-simulates to
 // judge): each case's sweep table and per-cell consistency.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -19,11 +20,17 @@ struct StateRow {
   long particles = 0, cells = 0;
   std::vector<double> cell_consistency;  // per cell: interior mean (NaN if no interior particle)
   double mean_A_um2 = 0, mean_P_um = 0, mean_D_um = 0, mean_R = 0, mean_EL = 0, mean_C = 0;  // absolute, over cells
+  // Per cell (cells.csv) and per pore (summary.json, against the fresh state):
+  // the scatter behind a tissue mean, which sets a claim's noise margin.
+  std::map<std::string, std::vector<double>> cell_norm;  // "A/A0", "P/P0", ... per cell
+  std::vector<double> pore_A_norm_each;
+  std::vector<double> pore_A_m2;  // absolute pore areas of this state
 };
 
 struct CaseRun {
   std::string name, case_file, folder;
   std::string material, scene, variant, resolution;
+  std::string reading;  // drying reading of the case ("prescribed_moisture", "turgor_controlled")
   int expected_states = 0;
   bool reused = false;
   int exit_code = 0;

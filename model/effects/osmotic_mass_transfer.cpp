@@ -1,6 +1,9 @@
 // Osmotic mass transfer through the semi-permeable wall (paper eq. A.18):
 // dm_i/dt = -(A_c L_p rho_i / n_f)(P_i + Pi), A_c = side + two faces of the
 // cylindrical cell now. The density follows the mass (third term of A.14).
+// With [calibration] osmosis_pressure = "cell_mean" the cell's mean pressure
+// drives every particle (D25): the cell takes in the same water, but the
+// particle masses stay equal instead of spreading 3-5 times within a cell.
 #include <cmath>
 
 #include "effects.hpp"
@@ -20,8 +23,14 @@ class OsmoticMassTransfer final : public Effect {
     for (int ci = 0; ci < nc; ++ci) {
       const Cell& c = s.cells[ci];
       const double k = cylinder_surface(c) * s.mat.L_p / c.fluid_count;
+      double P_cell = 0;
+      if (s.mat.osmosis_cell_mean) {
+        for (int i = c.fluid_begin; i < c.fluid_begin + c.fluid_count; ++i) P_cell += p.pressure[i];
+        P_cell /= c.fluid_count;
+      }
       for (int i = c.fluid_begin; i < c.fluid_begin + c.fluid_count; ++i) {
-        const double dm = -k * p.rho[i] * (p.pressure[i] + c.Pi);
+        const double P = s.mat.osmosis_cell_mean ? P_cell : p.pressure[i];
+        const double dm = -k * p.rho[i] * (P + c.Pi);
         p.dmass[i] += dm;
         p.drho2d[i] += p.rho2d[i] / p.mass[i] * dm;
       }
