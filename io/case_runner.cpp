@@ -104,7 +104,7 @@ std::string cells_csv(const State& s, const SystemMetrics& m, const SystemMetric
   o << "cell,slot,on_boundary,A_m2,P_m,D_m,R,major_m,minor_m,EL,C,A_over_A0,P_over_P0,D_over_D0,R_over_R0,"
        "EL_over_EL0,C_over_C0,pressure_Pa,fluid_mass_kg,x_over_x0_measured,Z_m,consistency_interior_mean,"
        "consistency_interior_min,consistency_interior_max,consistency_all_mean,consistency_all_min,"
-       "consistency_all_max,n_interior\n";
+       "consistency_all_max,n_interior,fluid_fill,nearest_neighbour_ratio,fluid_mass_spread,h_over_spacing\n";
   for (size_t k = 0; k < m.cells.size(); ++k) {
     const auto& c = m.cells[k];
     const Shape& a = c.shape;
@@ -116,7 +116,8 @@ std::string cells_csv(const State& s, const SystemMetrics& m, const SystemMetric
       << a.C / b.C << "," << c.pressure << "," << c.fluid_mass << "," << c.fluid_mass / M0 << "," << c.Z << ","
       << c.consistency.mean_interior << "," << c.consistency.min_interior << "," << c.consistency.max_interior
       << "," << c.consistency.mean_all << "," << c.consistency.min_all << "," << c.consistency.max_all << ","
-      << c.consistency.n_interior << "\n";
+      << c.consistency.n_interior << "," << c.order.fill << "," << c.order.nearest_ratio << ","
+      << c.order.mass_spread << "," << c.order.h_over_spacing << "\n";
   }
   return o.str();
 }
@@ -242,8 +243,23 @@ std::string state_summary(const Scene& sc, const State& s, const StateRecord& re
       .field("consistency_interior_cell_max", cs.interior_max)
       .field("consistency_all_mean", cs.all_mean)
       .field("consistency_all_particle_min", cs.all_min)
-      .field("consistency_all_particle_max", cs.all_max)
-      .end_object();
+      .field("consistency_all_particle_max", cs.all_max);
+  {
+    // The fluid's order behind the consistency error (docs/consistency.md).
+    double fill = 0, nn = 0, nn_min = INFINITY, spread = 0, hs = 0;
+    const auto& cells = r.final.cells;
+    for (const auto& c : cells) {
+      fill += c.order.fill / cells.size(), nn += c.order.nearest_ratio / cells.size();
+      nn_min = std::min(nn_min, c.order.nearest_ratio), spread = std::max(spread, c.order.mass_spread);
+      hs += c.order.h_over_spacing / cells.size();
+    }
+    j.field("fluid_fill_mean", fill)
+        .field("nearest_neighbour_ratio_mean", nn)
+        .field("nearest_neighbour_ratio_cell_min", nn_min)
+        .field("fluid_mass_spread_max", spread)
+        .field("h_over_spacing", hs);
+  }
+  j.end_object();
   j.begin_object("tissue")
       .field("tissue_area_m2", r.final.tissue_area)
       .field("porosity", rec.porosity)

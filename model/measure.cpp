@@ -109,6 +109,29 @@ Consistency consistency_error(const State& s, const Neighbours& nb, int cell) {
   return out;
 }
 
+FluidOrder fluid_order(const State& s, const Neighbours& nb, int cell) {
+  const Cell& c = s.cells[cell];
+  FluidOrder o;
+  if (c.fluid_count == 0) return o;
+  double V = 0, mmin = INFINITY, mmax = 0, nn = 0;
+  int n_nn = 0;
+  for (int i = c.fluid_begin; i < c.fluid_begin + c.fluid_count; ++i) {
+    V += s.p.mass[i] / s.p.rho2d[i];
+    mmin = std::min(mmin, s.p.mass[i]), mmax = std::max(mmax, s.p.mass[i]);
+    double best = INFINITY;  // within the support only: an isolated particle has none
+    for (const int* q = nb.begin(Family::FluidFluid, i); q != nb.end(Family::FluidFluid, i); ++q)
+      best = std::min(best, (s.p.x.col(i) - s.p.x.col(*q)).norm());
+    if (std::isfinite(best)) nn += best, ++n_nn;
+  }
+  const double spacing = std::sqrt(V / c.fluid_count);
+  const double A = polygon_shape(wall_polygon(s, cell)).A;
+  o.fill = A > 0 ? V / A : NAN;
+  o.nearest_ratio = n_nn ? nn / n_nn / spacing : NAN;
+  o.mass_spread = mmax / mmin;
+  o.h_over_spacing = s.h / spacing;
+  return o;
+}
+
 CellMetrics measure_cell(const State& s, const Neighbours& nb, int cell, bool with_consistency) {
   const Cell& c = s.cells[cell];
   CellMetrics m;
@@ -122,7 +145,10 @@ CellMetrics measure_cell(const State& s, const Neighbours& nb, int cell, bool wi
   m.pressure = P / c.fluid_count;
   m.fluid_mass = M;
   m.Z = c.Z;
-  if (with_consistency && nb.has(Family::FluidFluid)) m.consistency = consistency_error(s, nb, cell);
+  if (with_consistency && nb.has(Family::FluidFluid)) {
+    m.consistency = consistency_error(s, nb, cell);
+    m.order = fluid_order(s, nb, cell);
+  }
   return m;
 }
 

@@ -32,6 +32,15 @@ struct Consistency {
   int n_interior = 0;
 };
 
+// How regular the cell's fluid is (docs/consistency.md): what the
+// consistency error is made of, measured instead of guessed.
+struct FluidOrder {
+  double fill = 0;            // sum_i m_i/rho*_i over the wall polygon's area (1: fluid fills the cell)
+  double nearest_ratio = 0;   // mean nearest-fluid-neighbour distance / sqrt(mean m/rho*) (lattice ~1, pairs << 1)
+  double mass_spread = 0;     // largest / smallest fluid particle mass
+  double h_over_spacing = 0;  // h / sqrt(mean m/rho*) (h0/x0 = 1.2 at set-up)
+};
+
 struct CellMetrics {
   int cell = 0;
   Shape shape;
@@ -39,6 +48,7 @@ struct CellMetrics {
   double fluid_mass = 0;  // kg
   double Z = 0;           // cell height (m)
   Consistency consistency;
+  FluidOrder order;  // with the consistency only
 };
 
 struct PoreMetrics {
@@ -60,6 +70,7 @@ struct SystemMetrics {
 };
 
 Consistency consistency_error(const State& s, const Neighbours& nb, int cell);
+FluidOrder fluid_order(const State& s, const Neighbours& nb, int cell);
 CellMetrics measure_cell(const State& s, const Neighbours& nb, int cell, bool with_consistency);
 SystemMetrics measure(const State& s, const Neighbours& nb, bool with_consistency);
 

@@ -13,6 +13,8 @@ const std::vector<EffectInfo>& effect_registry() {
       {"continuity", {}, "SPH continuity for rho* = Z rho (eq. A.15)", make_continuity},
       {"equation_of_state", {"continuity"}, "Tait EOS with turgor offset (eq. A.13)", make_equation_of_state},
       {"pressure_force", {"equation_of_state"}, "SPH pressure force (eq. A.10)", make_pressure_force},
+      {"artificial_stress", {"equation_of_state"},
+       "short-range repulsion of fluid pairs in tension (Monaghan 2000; not in the paper)", make_artificial_stress},
       {"viscous_force", {"continuity"}, "SPH viscous force (eq. A.11)", make_viscous_force},
       {"osmotic_mass_transfer", {"equation_of_state"}, "mass transfer through the wall (eq. A.18)",
        make_osmotic_mass_transfer},

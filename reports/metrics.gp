@@ -52,17 +52,17 @@ do for [i = 1:6] {
     set tmargin at screen T; set bmargin at screen B
     # y label as a fixed label: gnuplot misplaces ylabel with screen margins in multiplot
     set label 3 sprintf("%s  (%s)", qq, qname(i)) at screen L - 0.06, (T + B) / 2 center rotate by 90
-    set xlabel (r == 1 ? 'X/X0  (normalised moisture content; fresh = 1)' : '')
+    set xlabel (r == 1 ? 'measured X/X0  (fluid mass / fresh fluid mass)' : '')
     note = have_lt ? txt(lt, mw.';quantity='.qq, (scene eq 'tissue' ? 'source,x_range,direction' : 'material,source,x_range,direction'), (scene eq 'tissue' ? '%s (%s): %s' : '%s %s (%s): %s')) : ''
     set title note font ",12" textcolor rgb "#444444"
     cmd = 'plot 1 ls 100 notitle'
     do for [t in series] {
         f = sel(sw, swhere(t), sextra)
-        cmd = cmd.sprintf(', "%s" using (column("x_nominal")):(column("%s")) with linespoints %s notitle', f, q, sstyle(t))
+        cmd = cmd.sprintf(', "%s" using (column("x_measured")):(column("%s")) with linespoints %s notitle', f, q, sstyle(t))
         # states that did not reach equilibrium: a black cross over the point
-        cmd = cmd.sprintf(', "%s" using (column("x_nominal")):(column("equilibrium") == 0 ? column("%s") : NaN) with points pt 2 ps %.2f lw 2 lc rgb "#000000" notitle', f, q, 2.6*PS)
+        cmd = cmd.sprintf(', "%s" using (column("x_measured")):(column("equilibrium") == 0 ? column("%s") : NaN) with points pt 2 ps %.2f lw 2 lc rgb "#000000" notitle', f, q, 2.6*PS)
         if (scene eq 'tissue') {
-            cmd = cmd.sprintf(', "%s" using (column("x_nominal")):(column("i%s")) with lines lc rgb "%s" lw 1.3 dt 2 notitle', f, q, vcol(part(t,1)))
+            cmd = cmd.sprintf(', "%s" using (column("x_measured")):(column("i%s")) with lines lc rgb "%s" lw 1.3 dt 2 notitle', f, q, vcol(part(t,1)))
         }
     }
     j = 0

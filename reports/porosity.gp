@@ -22,7 +22,7 @@ do for [p = 1:4] {
     set tmargin at screen (top ? 0.87 : 0.40)
     set bmargin at screen (top ? 0.57 : 0.09)
     set ylabel (top ? 'porosity / fresh porosity' : 'mean pore area / fresh') offset 1, 0
-    set xlabel (top ? '' : 'X/X0  (normalised moisture content; fresh = 1)')
+    set xlabel (top ? '' : 'measured X/X0  (fluid mass / fresh fluid mass)')
     note = (top && have_lt) ? txt(lt, 'material='.m.';quantity~porosity', 'source,direction', 'experiment %s: total porosity %s') : ''
     set title sprintf("%s - %s", m, (top ? 'normalised porosity' : 'normalised pore area')) font ",15"
     # stated experimental directions (literature_trends.csv), under the panel's x axis
@@ -31,7 +31,7 @@ do for [p = 1:4] {
     cmd = 'plot 1 ls 100 notitle'
     do for [t in series] {
         f = sel(sw, sprintf('scene=tissue;material=%s;variant=%s;resolution=%s', m, part(t,1), part(t,2)), '-v need='.col.' -v sortby=x_nominal')
-        cmd = cmd.sprintf(', "%s" using (column("x_nominal")):(column("%s")) with linespoints lc rgb "%s" pt %d ps %.2f lw 2.2 title "%s (%s)"', \
+        cmd = cmd.sprintf(', "%s" using (column("x_measured")):(column("%s")) with linespoints lc rgb "%s" pt %d ps %.2f lw 2.2 title "%s (%s)"', \
               f, col, vcol(part(t,1)), vpt(part(t,1)), 1.6*PS, part(t,1), part(t,2))
     }
     if (words(series) == 0) { set label 1 'no porous '.m.' tissue rows' at graph 0.5, 0.5 center font ",16" } else { unset label 1 }

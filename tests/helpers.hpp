@@ -170,6 +170,7 @@ inline Scenario scenario(const std::string& effect, std::uint64_t seed) {
   const double x0 = s.c.x0;
   if (effect == "pressure_force") sc.list = {"continuity", "equation_of_state", "pressure_force"};
   if (effect == "viscous_force") sc.list = {"continuity", "viscous_force"};
+  if (effect == "artificial_stress") sc.list = {"continuity", "equation_of_state", "artificial_stress"};
   if (effect == "wall_contraction") {
     record_fresh_reference(s);  // L'0 = set-up lengths
     for (Cell& c : s.cells) c.x_over_x0 = 0.6;
@@ -196,7 +197,8 @@ inline Scenario scenario(const std::string& effect, std::uint64_t seed) {
   } else {
     perturb(s, seed, 0.15 * x0, 0.01);
   }
-  if (effect == "pressure_force" || effect == "viscous_force") perturb_density(s, seed + 1, 0.01);
+  if (effect == "pressure_force" || effect == "viscous_force" || effect == "artificial_stress")
+    perturb_density(s, seed + 1, 0.01);
   sc.state = std::move(s);
   return sc;
 }

@@ -1,6 +1,7 @@
-// The two choices that keep the SPH fluid regular in dried cells
-// (docs/model-decisions.md D17, D25): the smoothing length that follows the
-// fluid's own spacing, and osmosis driven by the cell's mean pressure.
+// The choices that keep the SPH fluid regular in dried cells
+// (docs/model-decisions.md D17, D25, D26): the smoothing length that follows
+// the fluid's own spacing, osmosis driven by the cell's mean pressure, and
+// the artificial stress that stops fluid in tension from pairing up.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -75,6 +76,28 @@ TEST(CellMeanOsmosis, SameCellTotalEqualMasses) {
   EXPECT_LT(spread_cell, 2e-3);
   // The cell's total rate agrees to the density-pressure covariance, small.
   EXPECT_NEAR(per_cell, per_particle, 0.02 * std::abs(per_particle));
+}
+
+// The artificial stress acts only where the fluid is in tension: on a fluid
+// in compression it adds nothing; where a pair of particles in tension is
+// close, it pushes them apart.
+TEST(ArtificialStress, OnlyInTensionAndRepulsive) {
+  State s = test::make_state(test::apple(), 6, {1});
+  const Cell& c = s.cells[0];
+  const int a = c.fluid_begin + c.fluid_count / 2, b = a + 1;
+  s.p.x.col(b) = s.p.x.col(a) + Eigen::Vector2d(0.3 * s.c.x0, 0.0);  // a close pair
+  auto forces = [](State st) {
+    Simulation sim(std::move(st), {"continuity", "equation_of_state", "artificial_stress"});
+    sim.compute_rates(1e-9);
+    return Eigen::Matrix2Xd(sim.state().p.f);
+  };
+  const Eigen::Matrix2Xd f_turgid = forces(s);  // P = P_T = 200 kPa everywhere
+  EXPECT_EQ(f_turgid.norm(), 0.0);
+  for (int i = c.fluid_begin; i < c.fluid_begin + c.fluid_count; ++i) s.p.rho2d[i] *= 0.99;  // P = P_T - 1.36 MPa < 0
+  const Eigen::Matrix2Xd f = forces(s);
+  const Eigen::Vector2d ab = s.p.x.col(b) - s.p.x.col(a);
+  EXPECT_LT(f.col(a).dot(ab), 0.0);  // a pushed away from b
+  EXPECT_GT(f.col(b).dot(ab), 0.0);
 }
 
 }  // namespace

@@ -57,6 +57,7 @@ TEST_P(Newton, NetForceVanishes) {
 
 INSTANTIATE_TEST_SUITE_P(PairEffects, Newton,
                          ::testing::Values(NewtonCase{"pressure_force", true}, NewtonCase{"viscous_force", false},
+                                           NewtonCase{"artificial_stress", true},
                                            NewtonCase{"wall_fluid_repulsion", true},
                                            NewtonCase{"wall_fluid_attraction", true},
                                            NewtonCase{"wall_wall_repulsion", true},

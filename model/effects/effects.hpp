@@ -8,6 +8,7 @@ namespace drycell::effects {
 std::unique_ptr<Effect> make_continuity();
 std::unique_ptr<Effect> make_equation_of_state();
 std::unique_ptr<Effect> make_pressure_force();
+std::unique_ptr<Effect> make_artificial_stress();
 std::unique_ptr<Effect> make_viscous_force();
 std::unique_ptr<Effect> make_osmotic_mass_transfer();
 std::unique_ptr<Effect> make_moisture_removal();
