@@ -3,7 +3,7 @@
 # Called by `make test`, `make validate` and `make bench`; safe to run again.
 set -euo pipefail
 pkgs=(cmake g++ make libeigen3-dev libfccp-dev libtomlplusplus-dev libcli11-dev
-      libgtest-dev libbenchmark-dev gnuplot-nox poppler-utils git)
+      libgtest-dev libbenchmark-dev nlohmann-json3-dev gnuplot-nox poppler-utils git)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -21,8 +21,11 @@ add_executable(drycell_tests
   test_accuracy_study.cpp
   test_cli.cpp
   test_probe.cpp
+  test_study_stats.cpp
+  test_study_plan.cpp
+  test_study_report.cpp
 )
-target_link_libraries(drycell_tests PRIVATE drycell_validation drycell_accuracy GTest::gtest_main)
+target_link_libraries(drycell_tests PRIVATE drycell_validation drycell_accuracy drycell_study GTest::gtest_main)
 target_compile_definitions(drycell_tests PRIVATE
   DRYCELL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   DRYCELL_BINARY="$<TARGET_FILE:drycell>")
@@ -40,3 +43,19 @@ gtest_discover_tests(drycell_tests
 # broke CI's report only; see the script).
 add_test(NAME report_long_path COMMAND bash ${CMAKE_SOURCE_DIR}/tests/report_long_path.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(report_long_path PROPERTIES TIMEOUT 120)
+
+# The study engines end to end (tests/test_study_slurm.cpp): the smoke study through the local
+# runner and through real sbatch, results compared byte for byte. Skipped (GTEST_SKIP) when no
+# Slurm cluster answers; .ci/run starts one (scripts/local-slurm.sh). Its own executable for its
+# longer timeout.
+add_executable(drycell_study_slurm_test test_study_slurm.cpp)
+target_link_libraries(drycell_study_slurm_test PRIVATE drycell_study GTest::gtest_main)
+target_compile_definitions(drycell_study_slurm_test PRIVATE
+  DRYCELL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  DRYCELL_BUILD_DIR="${CMAKE_BINARY_DIR}"
+  DRYCELL_STUDY_BINARY="$<TARGET_FILE:drycell-study>")
+add_dependencies(drycell_study_slurm_test drycell drycell-study)
+gtest_discover_tests(drycell_study_slurm_test
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  DISCOVERY_TIMEOUT 30
+  PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")

@@ -5,3 +5,12 @@ target_link_libraries(drycell_validation PUBLIC drycell_io Threads::Threads)
 add_executable(drycell-validate main.cpp)
 target_link_libraries(drycell-validate PRIVATE drycell_validation drycell_accuracy CLI11::CLI11)
 target_compile_definitions(drycell-validate PRIVATE DRYCELL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# Studies (docs/studies.md): layout ensembles and parameter axes, local or Slurm engine.
+find_package(nlohmann_json 3 REQUIRED)
+add_library(drycell_study STATIC study/spec.cpp study/layouts.cpp study/text_edit.cpp study/plan.cpp
+  study/stats.cpp study/report.cpp study/slurm.cpp)
+target_link_libraries(drycell_study PUBLIC drycell_validation PRIVATE nlohmann_json::nlohmann_json)
+add_executable(drycell-study study/main.cpp)
+target_link_libraries(drycell-study PRIVATE drycell_study CLI11::CLI11)
+target_compile_definitions(drycell-study PRIVATE DRYCELL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

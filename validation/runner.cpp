@@ -28,6 +28,24 @@ std::string input_key(const std::string& case_file, const std::string& material_
   return files_digest({case_file, material_file, program});
 }
 
+std::string run_key(const std::string& case_path, const std::string& material_file, const RunnerOptions& opt) {
+  std::string key = input_key(case_path, material_file, opt.drycell);
+  if (opt.lowest_state > 0) key += " lowest_state " + std::to_string(opt.lowest_state);
+  return key;
+}
+
+bool results_current(const std::string& folder, const std::string& key) {
+  const std::string key_file = folder + "/input.key";
+  return fs::exists(key_file) && fs::exists(folder + "/sweep.csv") && read_file(key_file) == key;
+}
+
+std::string drycell_command(const RunnerOptions& opt, const std::string& case_path, const std::string& folder,
+                            int threads) {
+  return quote(opt.drycell) + " run " + quote(case_path) + " --out " + quote(folder) + " --threads " +
+         std::to_string(threads) + " --quiet" +
+         (opt.lowest_state > 0 ? " --lowest-state " + std::to_string(opt.lowest_state) : std::string());
+}
+
 void run_cases(std::vector<CaseRun>& runs, const RunnerOptions& opt) {
   std::vector<size_t> todo;
   std::vector<std::string> keys(runs.size());
@@ -42,13 +60,11 @@ void run_cases(std::vector<CaseRun>& runs, const RunnerOptions& opt) {
         std::count_if(sc.states.begin(), sc.states.end(), [&](double x) { return x >= opt.lowest_state - 1e-9; }));
     parse_case_name(r);
     r.folder = opt.runs_dir + "/" + sc.name;
-    keys[k] = input_key(opt.root + "/" + r.case_file, sc.material_file, opt.drycell);
-    if (opt.lowest_state > 0) keys[k] += " lowest_state " + std::to_string(opt.lowest_state);
+    keys[k] = run_key(opt.root + "/" + r.case_file, sc.material_file, opt);
     int cells = 0;
     for (int n : sc.layout.row_counts) cells += n;
     cost[k] = static_cast<double>(cells) * sc.layout.per_side * sc.layout.per_side * r.expected_states;
-    const std::string key_file = r.folder + "/input.key";
-    r.reused = fs::exists(key_file) && fs::exists(r.folder + "/sweep.csv") && read_file(key_file) == keys[k];
+    r.reused = results_current(r.folder, keys[k]);
     if (!r.reused) todo.push_back(k);
   }
   // Largest cases first, so the small ones fill the tail and no core idles.
@@ -61,10 +77,8 @@ void run_cases(std::vector<CaseRun>& runs, const RunnerOptions& opt) {
       CaseRun& r = runs[k];
       fs::remove_all(r.folder);
       fs::create_directories(r.folder);
-      const std::string cmd = quote(opt.drycell) + " run " + quote(opt.root + "/" + r.case_file) + " --out " +
-                              quote(r.folder) + " --threads 1 --quiet" +
-                              (opt.lowest_state > 0 ? " --lowest-state " + std::to_string(opt.lowest_state) : std::string()) +
-                              " > " + quote(r.folder + "/log.txt") + " 2>&1";
+      const std::string cmd = drycell_command(opt, opt.root + "/" + r.case_file, r.folder, 1) + " > " +
+                              quote(r.folder + "/log.txt") + " 2>&1";
       const int st = std::system(cmd.c_str());
       r.exit_code = WIFEXITED(st) ? WEXITSTATUS(st) : 128;
       if (r.exit_code == 0 || r.exit_code == 1) {
@@ -80,6 +94,7 @@ void run_cases(std::vector<CaseRun>& runs, const RunnerOptions& opt) {
   for (int t = 0; t < std::max(1, opt.jobs); ++t) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
   for (auto& r : runs) {
+    if (r.exit_code >= 2 && opt.keep_going) continue;
     if (r.exit_code >= 2)
       throw std::runtime_error("case " + r.case_file + " failed to run (exit " + std::to_string(r.exit_code) + "), see " +
                                r.folder + "/log.txt");

@@ -15,11 +15,20 @@ struct RunnerOptions {
   std::string runs_dir;  // where run folders go
   int jobs = 1;          // cases at once
   double lowest_state = 0;  // run only states with X/X0 >= this (0: all)
+  bool keep_going = false;  // a case that fails to run (exit >= 2) is reported, not thrown
 };
 
 // Fills runs (name, folder, flags) and runs what is out of date.
 void run_cases(std::vector<CaseRun>& runs, const RunnerOptions& opt);
 // Content hash of the inputs and the program that a run folder depends on.
 std::string input_key(const std::string& case_file, const std::string& material_file, const std::string& program);
+// The key run_cases keeps in FOLDER/input.key: input_key and the options that change results.
+std::string run_key(const std::string& case_path, const std::string& material_file, const RunnerOptions& opt);
+// True when FOLDER holds finished results made with this key (nothing to run).
+bool results_current(const std::string& folder, const std::string& key);
+// The command that runs one case into FOLDER (no redirection). Every engine
+// runs exactly this, so results do not depend on where a case ran.
+std::string drycell_command(const RunnerOptions& opt, const std::string& case_path, const std::string& folder,
+                            int threads);
 
 }  // namespace drycell::validation
