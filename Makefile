@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 PROFILE ?= quick
 
-.PHONY: deps configure build test validate bench accuracy clean
+.PHONY: deps configure build test validate bench accuracy study clean
 
 deps:
 	@./scripts/install-deps.sh
@@ -30,6 +30,13 @@ STUDY ?= bench/accuracy/quick.toml
 accuracy: configure
 	@cmake --build $(BUILD) -j $(JOBS) --target drycell drycell-accuracy
 	@./scripts/accuracy-report.sh $(STUDY) $(BUILD)
+
+# A study (docs/studies.md): make study STUDYFILE=studies/smoke.toml ENGINE=slurm
+STUDYFILE ?= studies/smoke.toml
+ENGINE ?= local
+study: configure
+	@cmake --build $(BUILD) -j $(JOBS) --target drycell drycell-study
+	@./$(BUILD)/validation/drycell-study $(STUDYFILE) --engine $(ENGINE) --build $(BUILD)
 
 clean:
 	rm -rf $(BUILD) reports/out

@@ -11,7 +11,9 @@ levels = lst(f, sprintf('material=%s;resolution=%s', mat, res), 'level', '')
 LCOL = "#000000 #1f77b4 #2ca02c #ff7f0e #d62728 #9467bd #8c564b #e377c2"
 lcol(i) = word(LCOL, (i - 1) % 8 + 1)
 set multiplot layout 1, 3 title sprintf("Study ensemble: %s, %s wall particles a side (mean and 95 %% band over layouts)", mat, res) font ",18"
-set xrange [*:1.03]
+set xrange [*:1.01]
+set format x "%.2f"
+set xtics rotate by -30
 set xlabel 'X/X0 measured (ensemble mean)'
 set key left top font ",12" opaque box lc rgb "#cccccc"
 set style fill transparent solid 0.18 noborder
@@ -23,7 +25,9 @@ do for [c = 1:3] {
     i = 0
     do for [l in levels] {
         i = i + 1
-        s = sel(f, sprintf('material=%s;resolution=%s;level=%s', mat, res, l), '-v need=x_measured_mean,'.col.'_mean')
+        w = sprintf('material=%s;resolution=%s;level=%s', mat, res, l)
+        if (cnt(f, w, '-v need=x_measured_mean,'.col.'_mean') == 0) { continue }
+        s = sel(f, w, '-v need=x_measured_mean,'.col.'_mean')
         cmd = cmd.sprintf(', "%s" using (column("x_measured_mean")):(column("%s_lo")):(column("%s_hi")) with filledcurves lc rgb "%s" notitle', s, col, col, lcol(i))
         cmd = cmd.sprintf(', "%s" using (column("x_measured_mean")):(column("%s_mean")) with linespoints lc rgb "%s" pt 7 ps %.2f lw 2 title "%s"', s, col, lcol(i), PS, l)
     }

@@ -21,7 +21,11 @@ do for [c = 1:2] {
     set ytics () font ",12"
     if (n > 0) {
         s = sel(f, sprintf('material=%s;output=%s', mat, out), '-v need=elasticity')
-        plot s using (column("elasticity") / 2):(-$0 - 1 + 1):(abs(column("elasticity")) / 2):(0.35):ytic(sprintf("%s (%s)", strcol("parameter"), strcol("level"))) \
+        stats s using (abs(column("elasticity"))) nooutput
+        m = STATS_max > 0 ? 1.2 * STATS_max : 1
+        set xrange [-m:m]
+        set format x "%.2g"
+        plot s using (column("elasticity") / 2):(-$0):(abs(column("elasticity")) / 2):(0.35):ytic(sprintf("%s (%s)", strcol("parameter"), strcol("level"))) \
              with boxxyerror lc rgb (c == 1 ? "#1f77b4" : "#d62728") notitle
     } else {
         set label 1 'no varied parameter' at graph 0.5, 0.5 center

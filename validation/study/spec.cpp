@@ -51,7 +51,7 @@ StudySpec load_study_file(const std::string& path) {
     if (s.base_cases.empty()) st.fail("base", "list at least one base case file");
     s.states = st.numbers("states", std::vector<double>{});
     s.seed = static_cast<uint64_t>(st.integer("seed", std::nullopt, 0));
-    s.seconds_per_particle_state = st.positive("seconds_per_particle_state", 0.05);
+    s.seconds_per_particle_state = st.positive("seconds_per_particle_state", 0.025);
     st.finish();
   }
   {

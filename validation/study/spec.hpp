@@ -37,7 +37,7 @@ struct StudySpec {
   std::vector<ParameterAxis> parameters;
   std::vector<std::string> sensitivity_levels;  // where parameter variations run (default: every level)
   int sensitivity_layouts = 1;                  // on this many layouts of each
-  double seconds_per_particle_state = 0.05;     // the plan's cost estimate (one core)
+  double seconds_per_particle_state = 0.025;  // the plan's cost estimate (one core; docs/studies.md)
   SlurmSpec slurm;
 };
 
