@@ -187,9 +187,11 @@ SlurmSummary run_on_slurm(const Plan& plan, const validation::RunnerOptions& ro,
   std::set<std::string> known;
   for (const auto& r : rows) known.insert(r.job_id);
   // Refresh the recorded states; what is still queued or running is not submitted again.
+  int silent = 0;  // polls in a row without an answer from squeue
   auto refresh = [&]() {
     bool live = false;
     const auto st = task_states(known, live);
+    silent = live || known.empty() ? 0 : silent + 1;
     for (auto& r : rows) {
       if (auto it = st.find({r.job_id, r.task}); it != st.end()) r.state = it->second;
       else if (live && !finished_state(r.state)) r.state = "GONE";
@@ -269,6 +271,9 @@ SlurmSummary run_on_slurm(const Plan& plan, const validation::RunnerOptions& ro,
     bool pending = false;
     for (const auto& r : rows) pending = pending || !finished_state(r.state);
     if (!pending) break;
+    if (silent * poll_s > 300)
+      throw std::runtime_error("squeue has not answered for 5 minutes; the jobs in " + jobs_csv +
+                               " may still run: run the study again to go on waiting");
     std::this_thread::sleep_for(std::chrono::duration<double>(poll_s));
   }
   for (const auto& r : rows)
