@@ -137,7 +137,7 @@ TEST(StudyPlan, SmokeStudyExpandsDeterministically) {
   fs::remove_all(dir);
 }
 
-TEST(StudyPlan, PorosityStudyHasEightLayoutsALevel) {
+TEST(StudyPlan, PorosityStudyLayoutsPerLevel) {
   const StudySpec spec = load_study_file(test::source_path("studies/porosity.toml"));
   const fs::path dir = fs::temp_directory_path() / "drycell_study_porosity_plan_test";
   fs::remove_all(dir);
