@@ -20,10 +20,14 @@
 #                     on the step benchmarks even when it is quiet (bench/README.md
 #                     "Noise"); 25 % stays clear of that and still catches a
 #                     real slow-down of a pass.
-#   BASELINE [bench/baseline.json]   a Google Benchmark JSON of an earlier run, or
-#                     "auto": the newest earlier file in OUT/history taken on the
-#                     same CPU model and CPU count, else bench/baseline.json if that
-#                     was, else none (the nightly CI uses auto: hosted runners vary)
+#   BASELINE [auto]   "auto": a baseline of this machine (same CPU model and CPU
+#                     count): bench/baseline.json if it was taken on it, else
+#                     OUT/baselines/<cpu>.json, else the newest such file in
+#                     OUT/history; with none, nothing is compared and this run is
+#                     recorded as OUT/baselines/<cpu>.json, the first baseline of
+#                     this machine. Or a Google Benchmark JSON of an earlier run:
+#                     compared as given; a file of another machine is shown, never
+#                     gated (a run is not slower for being on another CPU)
 #   REPS [3]  MIN_TIME [0.2]   repetitions (interleaved at random) and seconds per repetition;
 #                     the best repetition of each benchmark is compared
 #   FILTER []         --benchmark_filter regex (default: every benchmark)
@@ -51,7 +55,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-build}
 case "$build" in /*) ;; *) build="$PWD/$build" ;; esac
 THRESHOLD=${THRESHOLD:-0.25}
-BASELINE=${BASELINE:-$root/bench/baseline.json}
+BASELINE=${BASELINE:-auto}
 REPS=${REPS:-3}
 MIN_TIME=${MIN_TIME:-0.2}
 FILTER=${FILTER:-}
@@ -119,18 +123,21 @@ status=0
 exec 4>&1 > >(tee "$OUT/summary.txt")
 teepid=$!
 # ---------------------------------------------------------------- comparison
+first_baseline=""
 if [ "$BASELINE" = auto ]; then
   nmod=$(ctx "$json" cpu_model); ncpu=$(ctx "$json" num_cpus)
+  slug=$(printf '%s-%scpu' "$nmod" "$ncpu" | tr -c 'A-Za-z0-9.-' '_')
   BASELINE=/nonexistent
-  for f in $(ls -1 "$OUT"/history/*.json 2>/dev/null | sort -r) "$root/bench/baseline.json"; do
+  for f in "$root/bench/baseline.json" "$OUT/baselines/$slug.json" $(ls -1 "$OUT"/history/*.json 2>/dev/null | sort -r); do
     [ -r "$f" ] || continue
     cmp -s "$f" "$json" && continue  # this run's own copy
     if [ "$(ctx "$f" cpu_model)" = "$nmod" ] && [ "$(ctx "$f" num_cpus)" = "$ncpu" ]; then BASELINE=$f; break; fi
   done
   if [ "$BASELINE" = /nonexistent ]; then
-    echo "bench.sh: BASELINE=auto: no earlier run on this CPU ($nmod, $ncpu CPUs)"
+    echo "bench.sh: no baseline of this machine yet ($nmod, $ncpu CPUs): nothing compared"
+    first_baseline="$OUT/baselines/$slug.json"
   else
-    echo "bench.sh: BASELINE=auto: $BASELINE"
+    echo "bench.sh: baseline of this machine: $BASELINE"
   fi
 fi
 awk -v mode=best -f "$awkj" "$json" | cut -f2- | sort -t$'\t' -k1,1 > "$OUT/now.tsv"
@@ -147,11 +154,13 @@ if [ -r "$BASELINE" ]; then
   awk -v mode=best -f "$awkj" "$BASELINE" | cut -f2- | sort -t$'\t' -k1,1 > "$OUT/baseline.tsv"
   bcpu=$(ctx "$BASELINE" num_cpus); ncpu=$(ctx "$json" num_cpus)
   bmod=$(ctx "$BASELINE" cpu_model); nmod=$(ctx "$json" cpu_model)
+  other=0
   if [ "$bcpu" != "$ncpu" ] || [ "$bmod" != "$nmod" ]; then
-    echo "bench.sh: note: the baseline was taken on another machine ($bcpu CPUs, $bmod; now $ncpu CPUs, $nmod): ratios compare machines too"
+    other=1
+    echo "bench.sh: note: the baseline was taken on another machine ($bcpu CPUs, $bmod; now $ncpu CPUs, $nmod): ratios compare machines, shown but not gated"
   fi
   # name baseline now ratio status; rows of now first (its order), then baseline-only rows.
-  awk -F'\t' -v OFS='\t' -v thr="$THRESHOLD" -v minus="$GATE_MIN_US" -v busy="$busy" -v bgate="$BUSY_GATE" '
+  awk -F'\t' -v OFS='\t' -v thr="$THRESHOLD" -v minus="$GATE_MIN_US" -v busy="$busy" -v bgate="$BUSY_GATE" -v other="$other" '
     FNR == NR { base[$1] = $3; bthr[$1] = $8; bpart[$1] = $7; next }
     { seen[$1] = 1
       if (!($1 in base)) { print $1, "-", $3, "-", "new"; next }
@@ -161,7 +170,8 @@ if [ -r "$BASELINE" ]; then
       else if ($7 != bpart[$1]) st = "particles differ"
       else if (r < 1 - thr) {
         st = "SLOWER"
-        if ($6 < minus) st = "slower, not gated (< " minus " us)"
+        if (other) st = "slower, not gated (another machine)"
+        else if ($6 < minus) st = "slower, not gated (< " minus " us)"
         else if (busy && bgate != "all" && $8 > 1 && $7 > 2000) st = "slower, not gated (busy machine, parallel)"
       }
       else if (r > 1 + thr) st = "faster"
@@ -181,7 +191,13 @@ if [ -r "$BASELINE" ]; then
     status=1
   fi
 else
-  echo "bench.sh: no baseline at $BASELINE: nothing compared (UPDATE_BASELINE=1 stores this run)"
+  if [ -n "$first_baseline" ]; then
+    mkdir -p "$(dirname "$first_baseline")"
+    cp "$json" "$first_baseline.tmp" && mv "$first_baseline.tmp" "$first_baseline"
+    echo "bench.sh: recorded this run as the first baseline of this machine: $first_baseline"
+  else
+    echo "bench.sh: no baseline at $BASELINE: nothing compared (UPDATE_BASELINE=1 stores this run)"
+  fi
   : > "$OUT/compare.tsv"
 fi
 [ "$busy" = 1 ] && echo "bench.sh: warning: other processes used $foreign CPU cores during the run: timings are disturbed"
@@ -300,6 +316,7 @@ else
 fi
 
 if [ "$UPDATE_BASELINE" = 1 ]; then
+  [ "$BASELINE" = /nonexistent ] && BASELINE=$first_baseline
   cp "$json" "$BASELINE"
   echo "bench.sh: stored this run as the baseline $BASELINE"
 fi
