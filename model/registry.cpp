@@ -11,6 +11,8 @@ const std::vector<EffectInfo>& effect_registry() {
   using namespace effects;
   static const std::vector<EffectInfo> reg = {
       {"continuity", {}, "SPH continuity for rho* = Z rho (eq. A.15)", make_continuity},
+      {"density_diffusion", {"continuity"}, "diffusion of rho* against density noise (delta-SPH; not in the paper)",
+       make_density_diffusion},
       {"equation_of_state", {"continuity"}, "Tait EOS with turgor offset (eq. A.13)", make_equation_of_state},
       {"pressure_force", {"equation_of_state"}, "SPH pressure force (eq. A.10)", make_pressure_force},
       {"artificial_stress", {"equation_of_state"},

@@ -222,3 +222,24 @@ TEST(Checks, EndpointInterpolatesOrExtrapolatesOnMeasuredMoisture) {
   EXPECT_TRUE(pass);
   EXPECT_TRUE(fail);
 }
+
+// A fluid whose cells keep their particles apart passes the order check; one
+// whose particles pair up fails it, whatever its consistency error says.
+TEST(Checks, ClumpedFluidFailsTheOrderCheck) {
+  const Reference ref = load_reference(source_path("reference_data"));
+  auto runs = healthy();
+  for (auto& c : runs)
+    for (auto& s : c.states) s.cell_nearest_ratio = {0.85, 0.82};
+  auto cs = run_checks(runs, ref, CheckConfig{});
+  const CheckResult* ok = find(cs, "fluid_order", "apple_dense_quick");
+  ASSERT_NE(ok, nullptr);
+  EXPECT_EQ(ok->verdict, "PASS") << ok->measured;
+  runs[0].states[2].cell_nearest_ratio = {0.85, 0.24};  // the 0.3 state of a prescribed-moisture cell
+  cs = run_checks(runs, ref, CheckConfig{});
+  const CheckResult* bad = find(cs, "fluid_order", "apple_dense_quick");
+  EXPECT_EQ(bad->verdict, "FAIL");
+  EXPECT_NE(bad->measured.find("0.24"), std::string::npos) << bad->measured;
+  runs[0].states.clear();
+  cs = run_checks(runs, ref, CheckConfig{});
+  EXPECT_EQ(find(cs, "fluid_order", "apple_dense_quick")->verdict, "NOT APPLICABLE");
+}

@@ -100,5 +100,34 @@ TEST(ArtificialStress, OnlyInTensionAndRepulsive) {
   EXPECT_GT(f.col(b).dot(ab), 0.0);
 }
 
+// Density diffusion (delta-SPH): nothing on a uniform density; a particle
+// denser than its neighbours loses density and they gain it, with the
+// volume-weighted sum unchanged (the pair terms cancel).
+TEST(DensityDiffusion, SmoothsWithoutCreatingDensity) {
+  State s = test::make_state(test::apple(), 6, {1});
+  auto rates = [](State st) {
+    Simulation sim(std::move(st), {"continuity", "density_diffusion"});
+    sim.compute_rates(1e-9);
+    return sim.state();
+  };
+  const State flat = rates(s);
+  for (int i = 0; i < flat.p.size(); ++i) EXPECT_EQ(flat.p.drho2d[i], 0.0) << i;
+  const Cell& c = s.cells[0];
+  const int a = c.fluid_begin + c.fluid_count / 2;
+  s.p.rho2d[a] *= 1.01;
+  const State bump = rates(s);
+  EXPECT_LT(bump.p.drho2d[a], 0.0);
+  double weighted = 0, scale = 0;
+  int gained = 0;
+  for (int i = c.fluid_begin; i < c.fluid_begin + c.fluid_count; ++i) {
+    const double V = bump.p.mass[i] / bump.p.rho2d[i];
+    weighted += V * bump.p.drho2d[i];
+    scale += std::abs(V * bump.p.drho2d[i]);
+    gained += (i != a && bump.p.drho2d[i] > 0) ? 1 : 0;
+  }
+  EXPECT_GE(gained, 4);
+  EXPECT_LE(std::abs(weighted), 1e-12 * scale);
+}
+
 }  // namespace
 }  // namespace drycell

@@ -218,6 +218,20 @@ std::vector<CheckResult> run_checks(const std::vector<CaseRun>& runs, const Refe
           std::abs(worst) <= cfg.consistency_tol, "worst " + fmt(worst) + " (" + where + ")", "0", tol_c,
           "paper keeps it within +-3 %; measure: mean over fluid particles with full kernel support of sum V W - 1");
 
+    // The consistency sum can look right while the fluid is in pairs (a
+    // diffusion bias cancelling the pairs' excess: docs/consistency.md), so
+    // the fluid's order is judged on its own.
+    double worst_nn = INFINITY;
+    std::string where_nn = "-";
+    for (const auto& s : c.states)
+      for (size_t k = 0; k < s.cell_nearest_ratio.size(); ++k)
+        if (s.cell_nearest_ratio[k] < worst_nn)
+          worst_nn = s.cell_nearest_ratio[k], where_nn = "X/X0=" + fmt(s.x_nominal) + " cell " + std::to_string(k);
+    b.add("fluid_order", "fluid not clumped: nearest-neighbour distance over spacing, per cell and state", c.name,
+          std::isfinite(worst_nn), worst_nn >= cfg.nearest_ratio_min, "lowest " + fmt(worst_nn) + " (" + where_nn + ")",
+          ">= " + fmt(cfg.nearest_ratio_min), "cell mean",
+          "a regular fluid gives 0.8-0.9 and random points 0.5; pairs of particles count W(0) twice in every SPH sum");
+
     std::string failed;
     for (const auto& s : c.states)
       if (!s.equilibrium) failed += (failed.empty() ? "" : "; ") + ("X/X0=" + fmt(s.x_nominal) + " " + s.stop_reason);

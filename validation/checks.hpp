@@ -23,6 +23,7 @@ struct CheckConfig {
   double consistency_tol = 0.03;   // the paper's +-3 %
   double moisture_tol = 0.005;     // |measured - nominal X/X0| (issue 13: +-0.005)
   double endpoint_band = 0.05;     // literature end points stated as "about"
+  double nearest_ratio_min = 0.6;  // fluid order: random points give 0.5, a regular fluid 0.8-0.9
   double flat = 0.02;              // a change below this counts as "constant"
   double perimeter_spread = 0.02;  // claim 7: "hardly affected"
   double mass_balance_tol = 1e-9;

@@ -40,6 +40,16 @@ namespace {
 
 double num(const std::string& s) { return s.empty() ? NAN : std::strtod(s.c_str(), nullptr); }
 
+// The fluid-order column exists in run folders made since 2026-12-16; an
+// older folder simply has none (the check then says NOT APPLICABLE).
+void read_nearest_ratio(const std::string& path, StateRow& row) {
+  io::CSVReader<1, io::trim_chars<' '>, io::no_quote_escape<','>> in(path);
+  in.read_header(io::ignore_extra_column | io::ignore_missing_column, "nearest_neighbour_ratio");
+  if (!in.has_column("nearest_neighbour_ratio")) return;
+  std::string v;
+  while (in.read_row(v)) row.cell_nearest_ratio.push_back(num(v));
+}
+
 void read_cells(const std::string& path, StateRow& row) {
   if (!std::filesystem::exists(path)) return;  // unstable states write no cells.csv
   io::CSVReader<13, io::trim_chars<' '>, io::no_quote_escape<','>> in(path);
@@ -56,6 +66,7 @@ void read_cells(const std::string& path, StateRow& row) {
     row.mean_R += num(R), row.mean_EL += num(EL), row.mean_C += num(C);
     ++n;
   }
+  read_nearest_ratio(path, row);
   if (n) {
     row.mean_A_um2 /= n, row.mean_P_um /= n, row.mean_D_um /= n;
     row.mean_R /= n, row.mean_EL /= n, row.mean_C /= n;

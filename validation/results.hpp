@@ -25,6 +25,7 @@ struct StateRow {
   std::map<std::string, std::vector<double>> cell_norm;  // "A/A0", "P/P0", ... per cell
   std::vector<double> pore_A_norm_each;
   std::vector<double> pore_A_m2;  // absolute pore areas of this state
+  std::vector<double> cell_nearest_ratio;  // per cell: nearest-neighbour distance / spacing (cells.csv)
 };
 
 struct CaseRun {
