@@ -1,6 +1,6 @@
 // drycell: run a case file, check it, or list the effects a scene can compose.
-//   drycell run CASE.toml [--out DIR] [--threads N] [--quiet] [--resume] [--lowest-state X]
-//   drycell check CASE.toml
+//   drycell run CASE.toml [--out DIR] [--threads N] [--quiet] [--resume] [--lowest-state X] [--allow-large]
+//   drycell check CASE.toml [--allow-large]
 //   drycell probe CASE.toml --from OUT [--steps N] [--every M] [--csv FILE] [--threads N]
 //   drycell effects
 // Exit codes: 0 success, 1 a state did not reach equilibrium or went unstable,
@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <new>
 #include <omp.h>
 #include <unistd.h>
 
@@ -20,9 +21,10 @@
 
 namespace {
 
-int cmd_run(const std::string& case_path, std::string out, int threads, bool quiet, bool resume, double lowest) {
+int cmd_run(const std::string& case_path, std::string out, int threads, bool quiet, bool resume, double lowest,
+            const drycell::LoadOptions& lopt) {
   using namespace drycell;
-  Scene sc = load_scene(case_path);
+  Scene sc = load_scene(case_path, lopt);
   // A profile may run only the upper part of a sweep (the states are run in
   // order, each from the previous one's equilibrium, so a prefix is exact).
   if (lowest > 0) std::erase_if(sc.states, [&](double x) { return x < lowest - 1e-9; });
@@ -63,9 +65,9 @@ int cmd_run(const std::string& case_path, std::string out, int threads, bool qui
 
 // Runs the checkpointed state on and writes the per-cell, per-effect power
 // (io/probe.hpp). The run folder and its checkpoint are only read.
-int cmd_probe(const std::string& case_path, drycell::ProbeOptions opt, int threads) {
+int cmd_probe(const std::string& case_path, drycell::ProbeOptions opt, int threads, const drycell::LoadOptions& lopt) {
   using namespace drycell;
-  const Scene sc = load_scene(case_path);
+  const Scene sc = load_scene(case_path, lopt);
   if (threads > 0) omp_set_num_threads(threads);
   if (opt.csv.empty()) opt.csv = opt.run_dir + "/probe.csv";
   const ProbeResult r = probe_checkpoint(sc, opt);
@@ -85,6 +87,8 @@ int main(int argc, char** argv) {
   std::string case_path, out;
   int threads = 0;
   bool quiet = false, resume = false;
+  drycell::LoadOptions lopt;
+  const char* large_help = "accept a case estimated above the 4096 MiB memory limit (docs/case-files.md)";
   double lowest = 0;
   auto* run = app.add_subcommand("run", "run a case file");
   run->add_option("case", case_path, "case file (.toml)")->required();
@@ -94,8 +98,10 @@ int main(int argc, char** argv) {
   run->add_flag("--resume", resume, "continue from OUT/checkpoint.bin ([run] checkpoint_interval)");
   run->add_option("--lowest-state", lowest, "run only the states with X/X0 >= this (default: all)")
       ->check(CLI::Range(1e-6, 1.0));
+  run->add_flag("--allow-large", lopt.allow_large, large_help);
   auto* check = app.add_subcommand("check", "validate a case file and exit");
   check->add_option("case", case_path, "case file (.toml)")->required();
+  check->add_flag("--allow-large", lopt.allow_large, large_help);
   drycell::ProbeOptions popt;
   auto* probe = app.add_subcommand("probe", "run a checkpointed state on and split each cell's power by effect");
   probe->add_option("case", case_path, "case file (.toml) the checkpoint was written for")->required();
@@ -104,15 +110,16 @@ int main(int argc, char** argv) {
   probe->add_option("--every", popt.every, "steps between rows, a multiple of check_interval (default 100)");
   probe->add_option("--csv", popt.csv, "output file (default FROM/probe.csv)");
   probe->add_option("--threads", threads, "OpenMP threads (default: all cores)");
+  probe->add_flag("--allow-large", lopt.allow_large, large_help);
   app.add_subcommand("effects", "list the effects a case file can name");
   CLI11_PARSE(app, argc, argv);
   try {
-    if (*run) return cmd_run(case_path, out, threads, quiet, resume, lowest);
-    if (*probe) return cmd_probe(case_path, popt, threads);
+    if (*run) return cmd_run(case_path, out, threads, quiet, resume, lowest, lopt);
+    if (*probe) return cmd_probe(case_path, popt, threads, lopt);
     if (*check) {
-      const auto sc = drycell::load_scene(case_path);
-      std::printf("%s: ok (%s, %zu states, %zu effects)\n", case_path.c_str(), sc.scene_kind.c_str(),
-                  sc.states.size(), sc.effects_fresh.size());
+      const auto sc = drycell::load_scene(case_path, lopt);
+      std::printf("%s: ok (%s, %zu states, %zu effects; estimated %s)\n", case_path.c_str(), sc.scene_kind.c_str(),
+                  sc.states.size(), sc.effects_fresh.size(), sc.size.text().c_str());
       return 0;
     }
     for (const auto& e : drycell::effect_registry()) {
@@ -123,6 +130,11 @@ int main(int argc, char** argv) {
     return 0;
   } catch (const drycell::CaseError& e) {
     std::fprintf(stderr, "drycell: %s\n", e.what().c_str());
+    return 2;
+  } catch (const std::bad_alloc&) {
+    // Only with --allow-large: the estimate let the case through, the machine could not hold it.
+    std::fprintf(stderr, "drycell: %s: out of memory (the case is larger than this machine holds)\n",
+                 case_path.c_str());
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "drycell: %s\n", e.what());

@@ -2,6 +2,7 @@
 // file, the key and the reason; nothing downstream re-checks user input.
 #include <cmath>
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
 
 #include "case_runner.hpp"
@@ -13,8 +14,18 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Case and material files are a few kB; a larger one is not one of ours
+// (and reading a huge one would make `check` slow).
+constexpr std::uintmax_t kMaxFileBytes = 1 << 20;
+
 toml::table parse_file(const std::string& path, const std::string& what) {
-  if (!fs::exists(path)) throw CaseError{path, what, "file not found"};
+  std::error_code ec;
+  const auto st = fs::status(path, ec);
+  if (!fs::exists(st)) throw CaseError{path, what, "file not found"};
+  if (fs::is_directory(st)) throw CaseError{path, what, "is a directory, not a file"};
+  if (!fs::is_regular_file(st)) throw CaseError{path, what, "is not a regular file"};
+  if (fs::file_size(path, ec) > kMaxFileBytes)
+    throw CaseError{path, what, "larger than 1 MiB: not a case or material file"};
   try {
     return toml::parse_file(path);
   } catch (const toml::parse_error& e) {
@@ -26,6 +37,40 @@ toml::table parse_file(const std::string& path, const std::string& what) {
 
 void require(bool ok, Section& s, const std::string& key, const std::string& reason) {
   if (!ok) s.fail(key, reason);
+}
+
+// Integer ranges (docs/case-files.md). Wide enough for any case a machine can
+// run; the size estimate refuses what would not fit long before these.
+constexpr long kMaxPerSide = 100000;
+constexpr long kMaxRows = 1000000;
+constexpr long kMaxPerRow = 100000;
+constexpr long kMaxSteps = 1000000000000L;  // 1e12: 2^63 away from overflow when summed over states
+constexpr long kMaxWindows = 1000;
+
+// Cells of the tissue before the pores are removed: the row pattern repeated
+// over `rows`, counted without building the rows.
+double tissue_cells(long rows, const std::vector<long>& pattern) {
+  double per_cycle = 0;
+  for (long n : pattern) per_cycle += static_cast<double>(n);
+  const long cycles = rows / static_cast<long>(pattern.size()), rest = rows % static_cast<long>(pattern.size());
+  double cells = per_cycle * static_cast<double>(cycles);
+  for (long r = 0; r < rest; ++r) cells += static_cast<double>(pattern[r]);
+  return cells;
+}
+
+// One line: where the estimate comes from and how to lift the limit.
+void check_size(const Scene& sc, Section& g, const LoadOptions& opt) {
+  const SizeEstimate& e = sc.size;
+  const std::string keys = sc.scene_kind == "tissue" ? "rows, cells_per_row, wall_particles_per_side"
+                                                      : "wall_particles_per_side";
+  const std::string key = sc.scene_kind == "tissue" ? "rows" : "wall_particles_per_side";
+  if (e.particles >= kIndexLimit || e.pairs >= kIndexLimit)
+    g.fail(key, "case too large: estimated " + e.text() + " (from " + keys +
+                    "); particles and neighbour pairs must stay below 2^31");
+  if (e.bytes > kDefaultMemoryLimit && !opt.allow_large)
+    g.fail(key, "case too large: estimated " + e.text() + " (from " + keys + "), above the " +
+                    std::to_string(static_cast<long>(kDefaultMemoryLimit / (1024 * 1024))) +
+                    " MiB limit; --allow-large runs it anyway");
 }
 
 }  // namespace
@@ -72,7 +117,7 @@ Material load_material(const std::string& path) {
   p.finish();
   Section cal = top.sub("calibration", true);
   m.lj_calibration = cal.positive("lj_calibration");
-  m.reference_per_side = static_cast<int>(cal.integer("reference_per_side", 16, 1));
+  m.reference_per_side = static_cast<int>(cal.integer("reference_per_side", 16, 1, kMaxPerSide));
   m.resolution_scaling = cal.boolean("resolution_scaling", true);
   m.attraction_range = cal.positive("attraction_range", 1.5);
   if (m.attraction_range <= 1.0) cal.fail("attraction_range", "must exceed 1 (the band is r0 < r <= range r0)");
@@ -84,7 +129,7 @@ Material load_material(const std::string& path) {
   return m;
 }
 
-Scene load_scene(const std::string& case_path) {
+Scene load_scene(const std::string& case_path, const LoadOptions& opt) {
   const toml::table root = parse_file(case_path, "case");
   Section top(&root, case_path, "");
   Scene sc;
@@ -96,27 +141,44 @@ Scene load_scene(const std::string& case_path) {
   const std::string mat_rel = c.text("material");
   c.finish();
   sc.material_file = (fs::path(case_path).parent_path() / mat_rel).lexically_normal().string();
-  if (!fs::exists(sc.material_file))
+  // Blame the case file's key, not the path it names: "" and "." name a folder.
+  std::error_code ec;
+  const auto mst = fs::status(sc.material_file, ec);
+  if (mat_rel.empty()) throw CaseError{case_path, "case.material", "must name a material file (got \"\")"};
+  if (!fs::exists(mst))
     throw CaseError{case_path, "case.material", "material file '" + sc.material_file + "' not found"};
+  if (!fs::is_regular_file(mst))
+    throw CaseError{case_path, "case.material",
+                    "'" + sc.material_file + "' is " + (fs::is_directory(mst) ? "a directory" : "not a regular file") +
+                        ", not a material file"};
   sc.material = load_material(sc.material_file);
 
   Section g = top.sub("geometry", true);
   sc.scene_kind = g.choice("scene", {"single_cell", "tissue"});
-  sc.layout.per_side = static_cast<int>(g.integer("wall_particles_per_side", std::nullopt, 2));
+  sc.layout.per_side = static_cast<int>(g.integer("wall_particles_per_side", std::nullopt, 2, kMaxPerSide));
   sc.layout.fluid_gap = g.positive("fluid_wall_gap", 1.0);
+  // A cell must hold fluid: without it there is no pressure and X/X0 is 0/0.
+  if (!fluid_fits(sc.material, sc.layout))
+    g.fail("fluid_wall_gap", "leaves no fluid in a cell: at " + std::to_string(sc.layout.per_side) +
+                                 " wall particles a side the gap must be below " +
+                                 std::to_string(sc.layout.per_side * std::sqrt(3.0) / 2) + " x0");
   if (sc.scene_kind == "tissue") {
-    const long rows = g.integer("rows");
-    const auto pattern = g.integers("cells_per_row");
+    const long rows = g.integer("rows", std::nullopt, 1, kMaxRows);
+    const auto pattern = g.integers("cells_per_row", std::nullopt, 1, kMaxPerRow);
     require(!pattern.empty(), g, "cells_per_row", "must list at least one count");
+    const double cells = tissue_cells(rows, pattern);
+    const auto removed = g.integers("removed_cells", std::vector<long>{}, 0, Section::kIntMax);
+    sc.size = estimate_size(sc.material, sc.layout.per_side, sc.layout.fluid_gap,
+                            std::max(0.0, cells - static_cast<double>(removed.size())));
+    check_size(sc, g, opt);  // before the rows are built: rows = 2e9 must not allocate
     sc.layout.row_counts.clear();
-    for (long r = 0; r < rows; ++r) {
-      const long n = pattern[r % pattern.size()];
-      require(n >= 1, g, "cells_per_row", "counts must be positive");
-      sc.layout.row_counts.push_back(static_cast<int>(n));
-    }
-    for (long k : g.integers("removed_cells", std::vector<long>{})) sc.layout.removed.push_back(static_cast<int>(k));
+    for (long r = 0; r < rows; ++r) sc.layout.row_counts.push_back(static_cast<int>(pattern[r % pattern.size()]));
+    for (long k : removed) sc.layout.removed.push_back(static_cast<int>(k));
     const std::string why = check_pores(sc.layout, 0.5 * sc.material.D0, sc.material.Tp);
     require(why.empty(), g, "removed_cells", why);
+  } else {
+    sc.size = estimate_size(sc.material, sc.layout.per_side, sc.layout.fluid_gap, 1);
+    check_size(sc, g, opt);
   }
   g.finish();
 
@@ -137,7 +199,8 @@ Scene load_scene(const std::string& case_path) {
   sc.drying.reading = reading == "turgor_controlled" ? DryingReading::TurgorControlled
                                                      : DryingReading::PrescribedMoisture;
   sc.drying.turgor_exponent = d.number("turgor_exponent", 1.0);
-  require(sc.drying.turgor_exponent >= 0, d, "turgor_exponent", "must not be negative");
+  require(sc.drying.turgor_exponent >= 0 && sc.drying.turgor_exponent <= 100, d, "turgor_exponent",
+          "must be in [0, 100]");
   sc.drying.ramp_time = d.number("ramp_time", 0.0);
   require(sc.drying.ramp_time >= 0, d, "ramp_time", "must not be negative");
   sc.stop_on_failure = d.choice("on_failure", {"stop", "continue"}, "stop") == "stop";
@@ -158,16 +221,16 @@ Scene load_scene(const std::string& case_path) {
   sc.run.combine_wall_springs = r.choice("spring_limits", {"combined", "separate"}, std::string("combined")) == "combined";
   // Which velocity the continuity equation uses (decision D24, docs/stability.md mechanism 2).
   sc.run.half_step_density = r.choice("density_update", {"lagged", "half_step"}, std::string("lagged")) == "half_step";
-  sc.run.max_steps = r.integer("max_steps");
+  sc.run.max_steps = r.integer("max_steps", std::nullopt, 1, kMaxSteps);
   sc.run.max_time = r.positive("max_time");
-  sc.run.check_interval = r.integer("check_interval", 100);
-  sc.run.sample_interval = r.integer("sample_interval", 1000);
-  sc.run.snapshot_interval = r.integer("snapshot_interval", 0, 0);
-  sc.run.checkpoint_interval = r.integer("checkpoint_interval", 0, 0);
+  sc.run.check_interval = r.integer("check_interval", 100, 1, kMaxSteps);
+  sc.run.sample_interval = r.integer("sample_interval", 1000, 1, kMaxSteps);
+  sc.run.snapshot_interval = r.integer("snapshot_interval", 0, 0, kMaxSteps);
+  sc.run.checkpoint_interval = r.integer("checkpoint_interval", 0, 0, kMaxSteps);
   if (r.present("relaxation_time")) sc.relaxation_time = r.positive("relaxation_time");
   Section e = r.sub("equilibrium", false);
   sc.run.eq.window = e.positive("window", sc.run.eq.window);
-  sc.run.eq.windows = static_cast<int>(e.integer("windows", sc.run.eq.windows));
+  sc.run.eq.windows = static_cast<int>(e.integer("windows", sc.run.eq.windows, 1, kMaxWindows));
   sc.run.eq.pressure_tol = e.positive("pressure_tol", sc.run.eq.pressure_tol);
   sc.run.eq.mass_tol = e.positive("mass_tol", sc.run.eq.mass_tol);
   sc.run.eq.area_tol = e.positive("area_tol", sc.run.eq.area_tol);
@@ -191,6 +254,8 @@ Scene load_scene(const std::string& case_path) {
   // removal drying it under the prescribed-moisture reading).
   Section ef = top.sub("effects", true);
   const auto common = ef.texts("list");
+  // An empty list runs nothing and would report "equilibrium" at once.
+  require(!common.empty(), ef, "list", "must list at least one effect");
   const auto fresh_only = ef.present("fresh_only") ? ef.texts("fresh_only") : std::vector<std::string>{};
   const auto dried_only = ef.present("dried_only") ? ef.texts("dried_only") : std::vector<std::string>{};
   sc.effects_fresh = common;

@@ -7,6 +7,7 @@
 #include "model/geometry.hpp"
 #include "model/material.hpp"
 #include "model/run_state.hpp"
+#include "size_estimate.hpp"
 
 namespace drycell {
 
@@ -25,6 +26,12 @@ struct Scene {
   double relaxation_time = 0;  // [run] relaxation_time, for relaxation_damping
   std::vector<std::string> effects_fresh;  // composed for X/X0 = 1
   std::vector<std::string> effects_dried;  // composed for X/X0 < 1
+  SizeEstimate size;                       // what a run will cost (io/size_estimate.hpp)
+};
+
+struct LoadOptions {
+  // Accept a case estimated above kDefaultMemoryLimit (`--allow-large`).
+  bool allow_large = false;
 };
 
 // Thrown for any problem in a case or material file: file, key and reason.
@@ -33,7 +40,7 @@ struct CaseError {
   std::string what() const { return file + ": " + key + ": " + reason; }
 };
 
-Scene load_scene(const std::string& case_path);
+Scene load_scene(const std::string& case_path, const LoadOptions& opt = {});
 Material load_material(const std::string& path);
 
 }  // namespace drycell

@@ -1,6 +1,7 @@
 #include "toml_section.hpp"
 
 #include <cmath>
+#include <cstdint>
 
 namespace drycell {
 
@@ -37,13 +38,20 @@ double Section::positive(const std::string& key, std::optional<double> fallback)
   return v;
 }
 
-long Section::integer(const std::string& key, std::optional<long> fallback, long min) {
+namespace {
+std::string range_text(long min, long max) {
+  return "[" + std::to_string(min) + ", " + std::to_string(max) + "]";
+}
+}  // namespace
+
+long Section::integer(const std::string& key, std::optional<long> fallback, long min, long max) {
   const toml::node* n = node(key, !fallback.has_value());
   if (!n) return *fallback;
-  if (!n->is_integer()) fail(key, "must be an integer");
-  const long v = static_cast<long>(*n->value<int64_t>());
-  if (v < min) fail(key, "must be at least " + std::to_string(min) + " (got " + std::to_string(v) + ")");
-  return v;
+  if (!n->is_integer()) fail(key, "must be an integer in " + range_text(min, max));
+  const std::int64_t v = *n->value_exact<std::int64_t>();
+  if (v < min || v > max)
+    fail(key, "must be an integer in " + range_text(min, max) + " (got " + std::to_string(v) + ")");
+  return static_cast<long>(v);
 }
 
 bool Section::boolean(const std::string& key, std::optional<bool> fallback) {
@@ -77,19 +85,25 @@ std::vector<double> Section::numbers(const std::string& key, std::optional<std::
   std::vector<double> out;
   for (const auto& e : *n->as_array()) {
     if (!e.is_number()) fail(key, "must be an array of numbers");
-    out.push_back(*e.value<double>());
+    const double v = *e.value<double>();
+    if (!std::isfinite(v)) fail(key, "must hold finite numbers (got " + std::to_string(v) + ")");
+    out.push_back(v);
   }
   return out;
 }
 
-std::vector<long> Section::integers(const std::string& key, std::optional<std::vector<long>> fallback) {
+std::vector<long> Section::integers(const std::string& key, std::optional<std::vector<long>> fallback, long min,
+                                    long max) {
   const toml::node* n = node(key, !fallback.has_value());
   if (!n) return *fallback;
-  if (!n->is_array()) fail(key, "must be an array of integers");
+  const std::string what = "must be an array of integers in " + range_text(min, max);
+  if (!n->is_array()) fail(key, what);
   std::vector<long> out;
   for (const auto& e : *n->as_array()) {
-    if (!e.is_integer()) fail(key, "must be an array of integers");
-    out.push_back(static_cast<long>(*e.value<int64_t>()));
+    if (!e.is_integer()) fail(key, what);
+    const std::int64_t v = *e.value_exact<std::int64_t>();
+    if (v < min || v > max) fail(key, what + " (got " + std::to_string(v) + ")");
+    out.push_back(static_cast<long>(v));
   }
   return out;
 }

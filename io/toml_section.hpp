@@ -13,6 +13,8 @@ namespace drycell {
 
 class Section {
  public:
+  static constexpr long kIntMax = 2147483647;  // the largest value that fits an int
+
   Section(const toml::table* t, std::string file, std::string prefix)
       : t_(t), file_(std::move(file)), prefix_(std::move(prefix)) {}
 
@@ -20,19 +22,25 @@ class Section {
   Section sub(const std::string& key, bool required);
   double number(const std::string& key, std::optional<double> fallback = std::nullopt);
   double positive(const std::string& key, std::optional<double> fallback = std::nullopt);
-  long integer(const std::string& key, std::optional<long> fallback = std::nullopt, long min = 1);
+  // Integers are range-checked as 64-bit values before anyone narrows them:
+  // the message names the allowed range [min, max].
+  long integer(const std::string& key, std::optional<long> fallback = std::nullopt, long min = 1,
+               long max = kIntMax);
   bool boolean(const std::string& key, std::optional<bool> fallback = std::nullopt);
   std::string text(const std::string& key, std::optional<std::string> fallback = std::nullopt);
   std::string choice(const std::string& key, const std::vector<std::string>& allowed,
                      std::optional<std::string> fallback = std::nullopt);
+  // Every element finite (inf and nan are refused, as for number()).
   std::vector<double> numbers(const std::string& key, std::optional<std::vector<double>> fallback = std::nullopt);
-  std::vector<long> integers(const std::string& key, std::optional<std::vector<long>> fallback = std::nullopt);
+  std::vector<long> integers(const std::string& key, std::optional<std::vector<long>> fallback = std::nullopt,
+                             long min = 1, long max = kIntMax);
   std::vector<std::string> texts(const std::string& key);
   // A material parameter: a number, or an inline table {value, unit, source}.
   double parameter(const std::string& key);
   void finish() const;
 
   [[noreturn]] void fail(const std::string& key, const std::string& reason) const;
+  const std::string& file() const { return file_; }
   std::string path(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
 
  private:

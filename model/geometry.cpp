@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 #include <set>
+#include <stdexcept>
+#include <algorithm>
 
 namespace drycell {
 namespace {
@@ -39,13 +41,39 @@ std::vector<Eigen::Vector2d> honeycomb_centres(const Layout& lay, double side, d
 }
 
 std::vector<std::pair<int, int>> honeycomb_neighbours(const Layout& lay, double side, double gap) {
+  // Only slots in the same row or the rows next to it can touch: the
+  // candidates are the next slot in the row and, in the row above, the two
+  // slots beside this one's shifted column. Linear in the slot count (a
+  // search over all pairs took minutes at 100,000 rows); the distance test
+  // and the ascending (a, b) order are those of the search over all pairs.
   const auto cs = honeycomb_centres(lay, side, gap);
   const double dx = pitch(side, gap);
+  std::vector<long> first(lay.row_counts.size() + 1, 0);  // first slot of each row
+  for (size_t r = 0; r < lay.row_counts.size(); ++r) first[r + 1] = first[r] + lay.row_counts[r];
   std::vector<std::pair<int, int>> out;
-  for (size_t a = 0; a < cs.size(); ++a)
-    for (size_t b = a + 1; b < cs.size(); ++b)
-      if (std::abs((cs[a] - cs[b]).norm() - dx) < 1e-6 * dx) out.emplace_back(a, b);
+  auto try_pair = [&](long a, long b) {
+    if (std::abs((cs[a] - cs[b]).norm() - dx) < 1e-6 * dx) out.emplace_back(static_cast<int>(a), static_cast<int>(b));
+  };
+  for (size_t r = 0; r < lay.row_counts.size(); ++r)
+    for (long c = 0; c < lay.row_counts[r]; ++c) {
+      const long a = first[r] + c;
+      if (c + 1 < lay.row_counts[r]) try_pair(a, a + 1);
+      if (r + 1 == lay.row_counts.size()) continue;
+      // Odd rows sit half a pitch right: above an even row's slot c are c-1 and c,
+      // above an odd row's slot c are c and c+1.
+      const long lo = r % 2 ? c : c - 1;
+      for (long up = lo; up <= lo + 1; ++up)
+        if (up >= 0 && up < lay.row_counts[r + 1]) try_pair(a, first[r + 1] + up);
+    }
+  std::sort(out.begin(), out.end());
   return out;
+}
+
+bool fluid_fits(const Material& m, const Layout& lay) {
+  // The lattice point at the centre is the last one a growing gap removes;
+  // the same test and numbers as build_state's lattice.
+  const double side = 0.5 * m.D0, x0 = side / lay.per_side, apothem = side * kSqrt3 / 2;
+  return inside_with_margin(Eigen::Vector2d(0.0 * x0, 0.0 * x0), apothem, lay.fluid_gap * x0);
 }
 
 std::vector<bool> honeycomb_interior(const Layout& lay, double side, double gap) {
@@ -112,6 +140,8 @@ State build_state(const Material& m, const Layout& lay) {
       if (inside_with_margin(d, apothem, lay.fluid_gap * x0)) lattice.push_back(d);
     }
   const int nw = 6 * lay.per_side, nf = static_cast<int>(lattice.size());
+  // The loader refuses such a layout (fluid_fits); a cell without fluid has no pressure and no X/X0.
+  if (nf == 0) throw std::invalid_argument("fluid_wall_gap leaves no fluid particle in a cell");
   int ncells = 0;
   for (size_t k = 0; k < centres.size(); ++k) ncells += removed.count(static_cast<int>(k)) ? 0 : 1;
   s.p.resize(ncells * (nw + nf));

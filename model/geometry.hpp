@@ -24,6 +24,9 @@ std::vector<bool> honeycomb_interior(const Layout& lay, double side, double gap)
 // Empty string if the removed cells are valid pores (interior, not touching).
 std::string check_pores(const Layout& lay, double side, double gap);
 
+// False if fluid_gap leaves no fluid lattice point inside a cell (build_state would make a cell without fluid).
+bool fluid_fits(const Material& m, const Layout& lay);
+
 // Derived constants for a material at a resolution (decisions D4, D5).
 Constants make_constants(const Material& m, int per_side);
 

@@ -9,56 +9,16 @@
 #include <fstream>
 #include <sstream>
 
+#include "case_text.hpp"
 #include "helpers.hpp"
 
 namespace drycell {
 namespace {
 namespace fs = std::filesystem;
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-void write_text(const fs::path& p, const std::string& t) {
-  std::ofstream out(p);
-  out << t;
-}
-
-// Replace the single occurrence of `from` (the edit must hit exactly one place).
-std::string edit(const std::string& text, const std::string& from, const std::string& to) {
-  const size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << "'" << from << "' not in the case text";
-  if (at == std::string::npos) return text;
-  EXPECT_EQ(text.find(from, at + 1), std::string::npos) << "'" << from << "' occurs twice";
-  std::string out = text;
-  out.replace(at, from.size(), to);
-  return out;
-}
-
-// Replace the one line whose key (text before '=', trimmed) is `key`; an
-// empty replacement deletes the line.
-std::string set_line(const std::string& text, const std::string& key, const std::string& replacement) {
-  std::istringstream in(text);
-  std::string line, out;
-  int hits = 0;
-  while (std::getline(in, line)) {
-    const size_t eq = line.find('=');
-    std::string k = eq == std::string::npos ? "" : line.substr(0, eq);
-    k.erase(0, k.find_first_not_of(" \t"));
-    k.erase(k.find_last_not_of(" \t") + 1);
-    if (k == key) {
-      ++hits;
-      if (!replacement.empty()) out += replacement + "\n";
-    } else {
-      out += line + "\n";
-    }
-  }
-  EXPECT_EQ(hits, 1) << "key '" << key << "' found " << hits << " times";
-  return out;
-}
+using test::read_text;
+using test::write_text;
+using test::edit;
+using test::set_line;
 
 // The case with its [effects] section (the last one) replaced.
 std::string with_effects(const std::string& text, const std::string& effects) {

@@ -46,6 +46,27 @@ TEST(Honeycomb, ThirtyNineCellsAndTheirNeighbours) {
   EXPECT_TRUE(interior[7]);
 }
 
+// The neighbour search looks only at the rows next to a slot (linear, so
+// `check` stays fast at any row count); it must find exactly the pairs the
+// search over all pairs of slots finds, in the same order (the pectin bonds
+// are built from it and summed in that order).
+TEST(Honeycomb, RowSearchEqualsTheSearchOverAllPairs) {
+  const double side = 75e-6, gap = 8e-6, dx = std::sqrt(3.0) * side + gap;
+  for (const std::vector<int>& pattern : std::vector<std::vector<int>>{{6, 5}, {4, 3}, {3}, {2, 4, 1}, {1}, {5, 5}}) {
+    for (int rows = 1; rows <= 9; ++rows) {
+      Layout lay;
+      lay.row_counts.clear();
+      for (int r = 0; r < rows; ++r) lay.row_counts.push_back(pattern[r % pattern.size()]);
+      const auto cs = honeycomb_centres(lay, side, gap);
+      std::vector<std::pair<int, int>> all;
+      for (size_t a = 0; a < cs.size(); ++a)
+        for (size_t b = a + 1; b < cs.size(); ++b)
+          if (std::abs((cs[a] - cs[b]).norm() - dx) < 1e-6 * dx) all.emplace_back(a, b);
+      EXPECT_EQ(honeycomb_neighbours(lay, side, gap), all) << "pattern of " << pattern.size() << ", rows " << rows;
+    }
+  }
+}
+
 TEST(Honeycomb, PoreRules) {
   Layout lay = paper_layout();
   const double side = 0.5 * apple().D0, gap = apple().Tp;
