@@ -27,17 +27,26 @@ void atomic_write(const std::string& path, const std::string& content) {
 }
 
 std::string read_file(const std::string& path) {
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (std::filesystem::is_directory(st)) throw std::runtime_error(path + ": is a directory, not a file");
+  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
+    throw std::runtime_error(path + ": is not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot read");
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t h) {
+  for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ULL;
+  return h;
+}
+
 std::string files_digest(const std::vector<std::string>& paths) {
-  unsigned long long h = 1469598103934665603ULL;
-  for (const auto& path : paths)
-    for (unsigned char c : read_file(path)) h = (h ^ c) * 1099511628211ULL;
+  std::uint64_t h = 1469598103934665603ULL;
+  for (const auto& path : paths) h = fnv1a64(read_file(path), h);
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%016llx", h);
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
 }
 

@@ -12,6 +12,7 @@
 #include "atomic_file.hpp"
 #include "checkpoint.hpp"
 #include "json.hpp"
+#include "run_folder.hpp"
 #include "model/geometry.hpp"
 #include "snapshot.hpp"
 
@@ -347,6 +348,10 @@ State scene_start_state(const Scene& sc) {
 SceneResult run_scene(const Scene& sc, const RunOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   fs::create_directories(opt.out_dir);
+  const RunFolderLock lock(opt.out_dir);  // held until the sweep returns or throws
+  // A fresh sweep starts from an empty folder: no earlier state folder, table
+  // or checkpoint can be taken for part of this run (docs/case-files.md).
+  if (!opt.resume) clear_run_results(opt.out_dir);
   State s = scene_start_state(sc);
 
   SceneResult out;
@@ -391,6 +396,8 @@ SceneResult run_scene(const Scene& sc, const RunOptions& opt) {
       ck.have_fresh = have_fresh;
       if (have_fresh) ck.fresh = fresh_state;
       ck.state = at.state(), ck.progress = pg, ck.series_csv = csv;
+      // The count goes on from the checkpoint it resumed from (if any), as the summary's does.
+      ck.neighbour_builds = at.neighbours().builds() + (resuming ? resumed.neighbour_builds : 0);
       write_checkpoint(ck_path, ck);
       if (opt.stop_after_checkpoints > 0 && ++checkpoints_written == opt.stop_after_checkpoints) throw SweepInterrupted();
     };
@@ -402,7 +409,10 @@ SceneResult run_scene(const Scene& sc, const RunOptions& opt) {
     if (x >= 1.0) dry.ramp_time = 0;  // the fresh state starts from the set-up
     StateRecord rec;
     rec.result = run_state(sim, x_prev, x, dry, sc.run, &obs, resuming ? &resumed.progress : nullptr);
-    const long builds = sim.neighbours().builds();
+    // A resumed state counts the builds before the checkpoint too, and the
+    // one the resume makes (its lists are rebuilt from the checkpointed
+    // positions): at most one more per resume than an uninterrupted run.
+    const long builds = sim.neighbours().builds() + (resuming ? resumed.neighbour_builds : 0);
     s = std::move(sim.state());
     if (k == 0) {
       fresh = rec.result.final;

@@ -12,7 +12,8 @@
 namespace drycell {
 namespace {
 
-constexpr char kMagic[8] = {'D', 'R', 'Y', 'C', 'K', 'P', 'T', '1'};
+// Version 2 adds the checksum and the neighbour-list build count.
+constexpr char kMagic[8] = {'D', 'R', 'Y', 'C', 'K', 'P', 'T', '2'};
 
 class Out {
  public:
@@ -128,7 +129,6 @@ std::string scene_digest(const Scene& sc) { return files_digest({sc.case_file, s
 
 void write_checkpoint(const std::string& path, const SweepCheckpoint& ck) {
   Out o;
-  for (char ch : kMagic) o.pod(ch);
   o.str(ck.case_name), o.str(ck.case_digest), o.str(ck.revision);
   o.pod<std::int32_t>(ck.state_index), o.pod(ck.x_prev), o.str(ck.sweep_csv);
   o.pod<std::uint64_t>(ck.done.size());
@@ -144,13 +144,23 @@ void write_checkpoint(const std::string& path, const SweepCheckpoint& ck) {
   o.pod(g.start), o.pod(g.step0), o.pod(g.M_start), o.pod(g.moved_start), o.pod(g.dt), o.pod(g.dt_first);
   o.pod(g.dt_min), o.pod(g.dt_max), o.pod(g.wall_before), o.vec(g.detector);
   o.str(ck.series_csv);
-  atomic_write(path, o.bytes());
+  o.pod<std::int64_t>(ck.neighbour_builds);
+  Out head;
+  for (char ch : kMagic) head.pod(ch);
+  head.pod<std::uint64_t>(fnv1a64(o.bytes()));
+  atomic_write(path, head.bytes() + o.bytes());
 }
 
 SweepCheckpoint read_checkpoint(const std::string& path, const Scene& sc, const State& base, bool any_revision) {
-  In in(read_file(path), path);
-  for (char ch : kMagic)
-    if (in.pod<char>() != ch) throw std::runtime_error(path + ": not a DryCell checkpoint");
+  const std::string bytes = read_file(path);
+  constexpr size_t kHead = sizeof kMagic + sizeof(std::uint64_t);
+  if (bytes.size() < kHead || bytes.compare(0, sizeof kMagic, kMagic, sizeof kMagic) != 0)
+    throw std::runtime_error(path + ": not a DryCell checkpoint (of this version)");
+  std::uint64_t sum = 0;
+  std::memcpy(&sum, bytes.data() + sizeof kMagic, sizeof sum);
+  if (fnv1a64(std::string_view(bytes).substr(kHead)) != sum)
+    throw std::runtime_error(path + ": checksum mismatch: the checkpoint is damaged; run without --resume to start over");
+  In in(bytes.substr(kHead), path);
   SweepCheckpoint ck;
   ck.case_name = in.str(), ck.case_digest = in.str(), ck.revision = in.str();
   if (ck.case_name != sc.name || ck.case_digest != scene_digest(sc))
@@ -177,6 +187,7 @@ SweepCheckpoint read_checkpoint(const std::string& path, const Scene& sc, const 
   g.dt_min = in.pod<double>(), g.dt_max = in.pod<double>(), g.wall_before = in.pod<double>();
   g.detector = in.vec<double>();
   ck.series_csv = in.str();
+  ck.neighbour_builds = in.pod<std::int64_t>();
   if (ck.state_index < 0 || ck.state_index >= static_cast<int>(sc.states.size()) || !in.at_end())
     throw std::runtime_error(path + ": inconsistent checkpoint (state index or trailing bytes)");
   return ck;

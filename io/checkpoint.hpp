@@ -33,11 +33,14 @@ struct SweepCheckpoint {
   State state;             // the state being run, at the checkpoint
   RunProgress progress;
   std::string series_csv;  // its time series so far
+  long neighbour_builds = 0;  // neighbour-list builds of the state so far (its summary's count)
 };
 
 // Digest of the case and material file contents: a checkpoint only resumes
 // the case it was written for.
 std::string scene_digest(const Scene& sc);
+// The file is the magic, the FNV-1a 64 checksum of the payload, the payload;
+// a checkpoint whose payload does not match its checksum is refused.
 void write_checkpoint(const std::string& path, const SweepCheckpoint& ck);
 // `base` is the scene's set-up state: it supplies what never changes (the
 // material, constants, bonds, pores); its sizes must match the checkpoint.

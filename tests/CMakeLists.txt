@@ -12,6 +12,7 @@ add_executable(drycell_tests
   test_threads.cpp
   test_case_errors.cpp
   test_case_limits.cpp
+  test_run_folder.cpp
   test_composition.cpp
   test_stability_guard.cpp
   test_tissue.cpp

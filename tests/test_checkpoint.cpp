@@ -61,6 +61,14 @@ Scene small_sweep() {
   return sc;
 }
 
+// A state summary's "neighbour_list_builds".
+long neighbour_builds(const fs::path& summary) {
+  const std::string t = read(summary), key = "\"neighbour_list_builds\":";
+  const size_t at = t.find(key);
+  EXPECT_NE(at, std::string::npos) << summary;
+  return at == std::string::npos ? -1 : std::stol(t.substr(at + key.size()));
+}
+
 class Checkpoint : public ::testing::TestWithParam<int> {};
 
 TEST_P(Checkpoint, ResumedEqualsUninterrupted) {
@@ -88,6 +96,13 @@ TEST_P(Checkpoint, ResumedEqualsUninterrupted) {
   for (const char* st : {"state_1.00", "state_0.60"}) {
     for (const char* f : {"timeseries.csv", "final.xyz", "cells.csv"})
       EXPECT_EQ(read(root / "whole" / st / f), read(root / "cut" / st / f)) << st << "/" << f;
+    // The count goes on from the checkpoint (it once restarted from zero); the
+    // resume rebuilds the lists once, which the uninterrupted run may not have.
+    const long whole = neighbour_builds(root / "whole" / st / "summary.json");
+    const long cut_builds = neighbour_builds(root / "cut" / st / "summary.json");
+    EXPECT_GE(cut_builds, whole) << st;
+    EXPECT_LE(cut_builds, whole + 1) << st;
+    RecordProperty(std::string(st) + "_neighbour_builds", std::to_string(whole) + " / " + std::to_string(cut_builds));
   }
   fs::remove_all(root);
 }

@@ -1,0 +1,63 @@
+#include "run_folder.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
+#include <regex>
+#include <stdexcept>
+#include <sys/file.h>
+#include <unistd.h>
+
+namespace drycell {
+namespace fs = std::filesystem;
+
+RunFolderLock::RunFolderLock(const std::string& dir) {
+  const std::string path = dir + "/.lock";
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw std::runtime_error(path + ": cannot open the run-folder lock: " + std::strerror(errno));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int err = errno;
+    char pid[32] = {};
+    const ssize_t n = ::pread(fd_, pid, sizeof pid - 1, 0);
+    ::close(fd_);
+    fd_ = -1;
+    if (err == EWOULDBLOCK) {
+      std::string who = n > 0 ? std::string(pid, static_cast<size_t>(n)) : std::string("?");
+      while (!who.empty() && (who.back() == '\n' || who.back() == ' ')) who.pop_back();
+      throw std::runtime_error(dir + ": another drycell run (pid " + who +
+                               ") is writing to this folder; wait for it to end or choose another --out");
+    }
+    throw std::runtime_error(path + ": cannot lock: " + std::strerror(err));
+  }
+  // Who holds it, for the message a second run prints.
+  const std::string me = std::to_string(::getpid()) + "\n";
+  if (::ftruncate(fd_, 0) == 0 && ::pwrite(fd_, me.data(), me.size(), 0) < 0) {
+    // The pid is only for the message; the lock itself is held.
+  }
+}
+
+RunFolderLock::~RunFolderLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing the descriptor releases the flock
+}
+
+void clear_run_results(const std::string& dir) {
+  static const std::regex state_dir(R"(state_\d+\.\d\d)");
+  static const std::regex temp_file(R"(.*\.tmp\.\d+)");
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return;
+  std::vector<fs::path> doomed;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    const bool ours = name == "sweep.csv" || name == "summary.json" || name == "checkpoint.bin" ||
+                      name == "probe.csv" || name == "input.key" || std::regex_match(name, temp_file) ||
+                      (e.is_directory() && std::regex_match(name, state_dir));
+    if (ours) doomed.push_back(e.path());
+  }
+  for (const auto& p : doomed) {
+    fs::remove_all(p, ec);
+    if (ec) throw std::runtime_error(p.string() + ": cannot remove the earlier run's result: " + ec.message());
+  }
+}
+
+}  // namespace drycell
