@@ -1,0 +1,205 @@
+// Golden reference files (tests/golden/, the way LAMMPS freezes its force
+// styles): for every effect of the registry, what it computes on one fixed
+// state; and a short whole run of the mini tissue. Compared at 1 and 2
+// threads. Tolerance: none, bitwise. The loops sum in a fixed order whatever
+// the thread count, and the build has no -ffast-math and no FMA contraction
+// (-std=c++20, baseline x86-64), so the same source gives the same bits; any
+// difference is a change of the arithmetic, which is what these tests are
+// for. A deliberate change regenerates the files (tests/golden/README.md):
+//   DRYCELL_REGENERATE_GOLDEN=1 build/tests/drycell_tests --gtest_filter='*Golden*'
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cinttypes>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "case_text.hpp"
+#include "helpers.hpp"
+#include "io/atomic_file.hpp"
+#include "model/registry.hpp"
+
+namespace drycell {
+namespace {
+namespace fs = std::filesystem;
+
+fs::path golden_dir() { return fs::path(DRYCELL_SOURCE_DIR) / "tests" / "golden"; }
+bool regenerate() { return std::getenv("DRYCELL_REGENERATE_GOLDEN") != nullptr; }
+
+std::string g17(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+// Every bit of the fields an effect can write, in index order.
+std::uint64_t state_hash(const State& s) {
+  std::uint64_t h = fnv1a64("");
+  auto add = [&](const double* d, long n) {
+    h = fnv1a64(std::string_view(reinterpret_cast<const char*>(d), static_cast<size_t>(n) * sizeof(double)), h);
+  };
+  const Particles& p = s.p;
+  add(p.x.data(), p.x.size()), add(p.v.data(), p.v.size()), add(p.f.data(), p.f.size());
+  add(p.mass.data(), p.mass.size()), add(p.rho2d.data(), p.rho2d.size()), add(p.rho.data(), p.rho.size());
+  add(p.pressure.data(), p.pressure.size()), add(p.drho2d.data(), p.drho2d.size()), add(p.dmass.data(), p.dmass.size());
+  for (const Cell& c : s.cells) add(&c.Z, 1), add(&c.dZdt, 1), add(&c.P_T, 1);
+  add(&s.h, 1);
+  return h;
+}
+
+// The file's text: a hash of every value, per-cell sums, and every 37th
+// particle in full (to say where and by how much a changed file differs).
+std::string describe(const State& s, const std::string& head, const std::string& energy) {
+  std::ostringstream o;
+  char hash[24];
+  std::snprintf(hash, sizeof hash, "%016" PRIx64, state_hash(s));
+  o << head << "particles " << s.p.size() << " cells " << s.cells.size() << " h " << g17(s.h) << "\n";
+  o << "energy " << energy << "\nhash " << hash << "\n";
+  o << "# cell Z sum_fx sum_fy sum_drho2d sum_dmass sum_mass\n";
+  for (size_t k = 0; k < s.cells.size(); ++k) {
+    double fx = 0, fy = 0, dr = 0, dm = 0, m = 0;
+    for (int i = 0; i < s.p.size(); ++i)
+      if (s.p.cell[i] == static_cast<int>(k))
+        fx += s.p.f(0, i), fy += s.p.f(1, i), dr += s.p.drho2d[i], dm += s.p.dmass[i], m += s.p.mass[i];
+    o << "cell " << k << " " << g17(s.cells[k].Z) << " " << g17(fx) << " " << g17(fy) << " " << g17(dr) << " "
+      << g17(dm) << " " << g17(m) << "\n";
+  }
+  o << "# particle x y fx fy drho2d dmass pressure mass\n";
+  for (int i = 0; i < s.p.size(); i += 37)
+    o << "p " << i << " " << g17(s.p.x(0, i)) << " " << g17(s.p.x(1, i)) << " " << g17(s.p.f(0, i)) << " "
+      << g17(s.p.f(1, i)) << " " << g17(s.p.drho2d[i]) << " " << g17(s.p.dmass[i]) << " " << g17(s.p.pressure[i])
+      << " " << g17(s.p.mass[i]) << "\n";
+  return o.str();
+}
+
+// Regenerate, or compare line by line and name the first difference.
+void check_golden(const std::string& name, const std::string& now, int threads) {
+  const fs::path file = golden_dir() / name;
+  if (regenerate() && threads == 1) {  // written at 1 thread, then compared at 2
+    fs::create_directories(file.parent_path());
+    test::write_text(file, now);
+    return;
+  }
+  ASSERT_TRUE(fs::exists(file)) << file << " missing: regenerate (tests/golden/README.md)";
+  const std::string ref = test::read_text(file);
+  std::istringstream a(ref), b(now);
+  std::string la, lb;
+  for (int line = 1; std::getline(a, la); ++line) {
+    if (!std::getline(b, lb)) lb = "(end)";
+    ASSERT_EQ(la, lb) << file << ":" << line << " differs at " << threads << " thread(s)";
+  }
+  EXPECT_FALSE(std::getline(b, lb)) << file << ": the computation has more lines than the file";
+}
+
+// The one fixed state every effect is evaluated on: six apple cells at 12
+// wall particles a side (2274 particles, above the thresholds where the
+// loops go parallel) with something for every effect to act on: cell 0 laid
+// out as a slot (its facing walls within r0_ww: wall-wall repulsion), cell 1's
+// wall drawn 0.3 x0 in (fluid inside the wall-fluid bands), cell 4 pushed
+// 0.35 Tp down onto cells 1 and 2 (cell-cell contact), a fresh reference and
+// X/X0 = 0.8 (contraction, wall drying, moisture removal), then positions,
+// velocities and densities perturbed.
+State golden_state() {
+  State s = test::make_state(test::apple(), 12, {3, 3});
+  const double x0 = s.c.x0;
+  s.c.relaxation_time = 1e-5;
+  record_fresh_reference(s);
+  for (Cell& c : s.cells) c.x_over_x0 = 0.8;
+  test::make_slot(s, 0, 0.8 * x0);
+  {
+    Cell& c = s.cells[1];
+    const Eigen::Vector2d ctr = s.p.x.middleCols(c.wall_begin, c.wall_count).rowwise().mean();
+    const double k = 1.0 - 0.3 * x0 / (0.25 * std::sqrt(3.0) * s.mat.D0);
+    for (int e = 0; e < c.wall_count; ++e) s.p.x.col(c.wall(e)) = ctr + k * (s.p.x.col(c.wall(e)) - ctr);
+  }
+  test::shift_cell(s, 4, Eigen::Vector2d(0.0, -0.35 * s.mat.Tp));
+  test::perturb(s, 20261216, 0.05 * x0, 0.01);
+  test::perturb_density(s, 20261217, 0.01);
+  return s;
+}
+
+// The effect and the registry's dependencies it needs, in registry order.
+std::vector<std::string> with_dependencies(const std::string& effect) {
+  std::vector<std::string> todo{effect}, out;
+  while (!todo.empty()) {
+    const std::string n = todo.back();
+    todo.pop_back();
+    if (std::find(out.begin(), out.end(), n) != out.end()) continue;
+    out.push_back(n);
+    for (const auto& d : find_effect(n)->requires_) todo.push_back(d);
+  }
+  std::vector<std::string> ordered;
+  for (const auto& e : effect_registry())
+    if (std::find(out.begin(), out.end(), e.name) != out.end()) ordered.push_back(e.name);
+  return ordered;
+}
+
+class GoldenEffect : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(GoldenEffect, SameBitsAtOneAndTwoThreads) {
+  const std::string name = GetParam();
+  const auto list = with_dependencies(name);
+  ASSERT_EQ(check_effect_list(list), "");
+  const State start = golden_state();
+  ASSERT_GT(start.p.size(), 2000);
+  std::string head = "# DryCell golden: effect " + name + " on the fixed state of tests/test_golden.cpp; list";
+  for (const auto& e : list) head += " " + e;
+  head += "\n# regenerate: DRYCELL_REGENERATE_GOLDEN=1 build/tests/drycell_tests --gtest_filter='*Golden*'\n";
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    Simulation sim(start, list);
+    sim.compute_rates(2e-9);
+    const State& s = sim.state();
+    const auto e = sim.effect(name)->energy(s, sim.neighbours());
+    // Not vacuous: the effect changed something on this state.
+    const double moved = s.p.f.cwiseAbs().sum() + s.p.drho2d.cwiseAbs().sum() + s.p.dmass.cwiseAbs().sum() +
+                         std::abs(s.h - start.h) + (s.p.mass - start.p.mass).cwiseAbs().sum() +
+                         std::abs(s.cells[0].Z - start.cells[0].Z) + (s.p.pressure - start.p.pressure).cwiseAbs().sum();
+    EXPECT_GT(moved, 0.0) << name << " computes nothing on the golden state";
+    check_golden("effects/" + name + ".txt", describe(s, head, e ? g17(*e) : "none"), threads);
+  }
+  omp_set_num_threads(omp_get_num_procs());
+  if (regenerate()) GTEST_SKIP() << "wrote " << (golden_dir() / "effects" / (name + ".txt"));
+}
+
+std::vector<std::string> registry_names() {
+  std::vector<std::string> n;
+  for (const auto& e : effect_registry()) n.push_back(e.name);
+  return n;
+}
+
+INSTANTIATE_TEST_SUITE_P(Registry, GoldenEffect, ::testing::ValuesIn(registry_names()),
+                         [](const auto& info) { return info.param; });
+
+// A whole short run: the 20 % porous apple tissue (32 cells at 6 a side, over
+// 2000 particles: parallel) through the sweep's state loop for 300 steps
+// of its fresh state, every listed effect, the guard and the detector.
+TEST(GoldenRun, PorousTissueThreeHundredSteps) {
+  Scene sc = load_scene(test::source_path("cases/tissue/apple_porous20_quick.toml"));
+  sc.run.max_steps = 300;
+  const std::string head =
+      "# DryCell golden: cases/tissue/apple_porous20_quick.toml, fresh state, 300 steps (tests/test_golden.cpp)\n"
+      "# regenerate: DRYCELL_REGENERATE_GOLDEN=1 build/tests/drycell_tests --gtest_filter='*Golden*'\n";
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    Simulation sim(scene_start_state(sc), sc.effects_fresh);
+    DryingControl dry = sc.drying;
+    dry.ramp_time = 0;  // as run_scene runs a fresh state
+    const StateResult r = run_state(sim, 1.0, 1.0, dry, sc.run, nullptr);
+    ASSERT_EQ(r.steps, 300);
+    ASSERT_GT(sim.state().p.size(), 2000);
+    const MeanShape m = mean_shape(r.final);
+    const std::string metrics = "steps " + std::to_string(r.steps) + " time " + g17(r.sim_time) + " dt_min " +
+                                g17(r.dt_min) + " mean_A " + g17(m.A) + " mean_P " + g17(m.P) + " pressure " +
+                                g17(r.final.mean_pressure) + " fluid_mass " + g17(r.final.fluid_mass) + "\n";
+    check_golden("run_apple_porous20_300.txt", describe(sim.state(), head + metrics, "none"), threads);
+  }
+  omp_set_num_threads(omp_get_num_procs());
+  if (regenerate()) GTEST_SKIP() << "wrote " << (golden_dir() / "run_apple_porous20_300.txt");
+}
+
+}  // namespace
+}  // namespace drycell
