@@ -30,6 +30,14 @@ endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# make sanitize (build-sanitize/): the same optimised code with AddressSanitizer
+# and UndefinedBehaviorSanitizer; any report stops the test that triggered it.
+option(DRYCELL_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(DRYCELL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g1)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(model)
 add_subdirectory(io)
 add_subdirectory(app)

@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 PROFILE ?= quick
 
-.PHONY: deps configure build test validate bench accuracy clean
+.PHONY: deps configure build test sanitize validate bench accuracy clean
 
 deps:
 	@./scripts/install-deps.sh
@@ -16,6 +16,17 @@ build: configure
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# The test suite under AddressSanitizer and UndefinedBehaviorSanitizer, in its
+# own build folder. Tests labelled no_sanitize (long stability runs, several
+# times slower under the sanitizers, and exercising no code the others miss)
+# are left out; see tests/CMakeLists.txt.
+SANITIZE_BUILD ?= build-sanitize
+sanitize: deps
+	@cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=Release -DDRYCELL_SANITIZE=ON -DDRYCELL_BENCH=OFF >/dev/null
+	@cmake --build $(SANITIZE_BUILD) -j $(JOBS)
+	@cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --output-on-failure -j $(JOBS) -LE no_sanitize
 
 # Builds only the two programs validation runs (not the tests or benchmarks).
 validate: configure

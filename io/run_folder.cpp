@@ -4,10 +4,10 @@
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
-#include <regex>
 #include <stdexcept>
 #include <sys/file.h>
 #include <unistd.h>
+#include <vector>
 
 namespace drycell {
 namespace fs = std::filesystem;
@@ -41,17 +41,35 @@ RunFolderLock::~RunFolderLock() {
   if (fd_ >= 0) ::close(fd_);  // closing the descriptor releases the flock
 }
 
+namespace {
+bool digits(const std::string& s, size_t from, size_t to) {
+  if (from >= to) return false;
+  for (size_t k = from; k < to; ++k)
+    if (s[k] < '0' || s[k] > '9') return false;
+  return true;
+}
+// state_<digits>.<two digits>: the folders state_folder_name() makes.
+bool is_state_dir(const std::string& n) {
+  const size_t dot = n.find('.');
+  return n.rfind("state_", 0) == 0 && dot != std::string::npos && digits(n, 6, dot) && n.size() == dot + 3 &&
+         digits(n, dot + 1, n.size());
+}
+// <name>.tmp.<pid>: atomic_write's temporary files, left by a killed run.
+bool is_temp_file(const std::string& n) {
+  const size_t at = n.rfind(".tmp.");
+  return at != std::string::npos && digits(n, at + 5, n.size());
+}
+}  // namespace
+
 void clear_run_results(const std::string& dir) {
-  static const std::regex state_dir(R"(state_\d+\.\d\d)");
-  static const std::regex temp_file(R"(.*\.tmp\.\d+)");
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return;
   std::vector<fs::path> doomed;
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string name = e.path().filename().string();
     const bool ours = name == "sweep.csv" || name == "summary.json" || name == "checkpoint.bin" ||
-                      name == "probe.csv" || name == "input.key" || std::regex_match(name, temp_file) ||
-                      (e.is_directory() && std::regex_match(name, state_dir));
+                      name == "probe.csv" || name == "input.key" || is_temp_file(name) ||
+                      (e.is_directory() && is_state_dir(name));
     if (ours) doomed.push_back(e.path());
   }
   for (const auto& p : doomed) {

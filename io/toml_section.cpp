@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 
 namespace drycell {
 
@@ -40,7 +41,9 @@ double Section::positive(const std::string& key, std::optional<double> fallback)
 
 namespace {
 std::string range_text(long min, long max) {
-  return "[" + std::to_string(min) + ", " + std::to_string(max) + "]";
+  char b[64];  // snprintf: GCC 12 warns falsely (-Wrestrict) on "[" + std::to_string(...)
+  std::snprintf(b, sizeof b, "[%ld, %ld]", min, max);
+  return b;
 }
 }  // namespace
 

@@ -14,6 +14,7 @@ add_executable(drycell_tests
   test_case_limits.cpp
   test_run_folder.cpp
   test_golden.cpp
+  test_fuzz_cases.cpp
   test_composition.cpp
   test_stability_guard.cpp
   test_tissue.cpp
