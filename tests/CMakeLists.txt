@@ -35,12 +35,31 @@ add_dependencies(drycell_tests drycell)
 
 # Passive OpenMP waiting: on a machine shared with other runs, spinning
 # threads slow the two-thread test by an order of magnitude.
+# Under the sanitizers everything runs a few times slower: a longer timeout.
+if(DRYCELL_SANITIZE)
+  set(DRYCELL_TEST_TIMEOUT 600)
+else()
+  set(DRYCELL_TEST_TIMEOUT 120)
+endif()
+# The two longest stability runs (a porous grape tissue and a prescribed-
+# moisture cell driven far, ~half a minute each in Release) are labelled
+# no_sanitize: `make sanitize` leaves them out. They run the same step loop,
+# effects and guard the shorter tests run under the sanitizers, only for
+# longer, and would add most of the sanitizer run's time.
+set(DRYCELL_LONG_TESTS "HardCases.GrapePorousTissueDrivenToATenth:HardCases.PrescribedMoistureNeedsTheHalfStepDensity")
 gtest_discover_tests(drycell_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   DISCOVERY_TIMEOUT 30
-  PROPERTIES TIMEOUT 120 ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+  TEST_FILTER "-${DRYCELL_LONG_TESTS}"
+  PROPERTIES TIMEOUT ${DRYCELL_TEST_TIMEOUT} ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+gtest_discover_tests(drycell_tests
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  DISCOVERY_TIMEOUT 30
+  TEST_FILTER "${DRYCELL_LONG_TESTS}"
+  PROPERTIES TIMEOUT ${DRYCELL_TEST_TIMEOUT} ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE" LABELS no_sanitize)
 
 # The report scripts under checkout paths of several lengths (a gnuplot string-length bug once
 # broke CI's report only; see the script).
 add_test(NAME report_long_path COMMAND bash ${CMAKE_SOURCE_DIR}/tests/report_long_path.sh ${CMAKE_SOURCE_DIR})
-set_tests_properties(report_long_path PROPERTIES TIMEOUT 120)
+# Shell and gnuplot: no C++ of ours to sanitize beyond what the other tests run.
+set_tests_properties(report_long_path PROPERTIES TIMEOUT 120 LABELS no_sanitize)
