@@ -11,6 +11,10 @@ add_executable(drycell_tests
   test_young_laplace.cpp
   test_threads.cpp
   test_case_errors.cpp
+  test_case_limits.cpp
+  test_run_folder.cpp
+  test_golden.cpp
+  test_fuzz_cases.cpp
   test_composition.cpp
   test_stability_guard.cpp
   test_tissue.cpp
@@ -35,15 +39,34 @@ add_dependencies(drycell_tests drycell)
 
 # Passive OpenMP waiting: on a machine shared with other runs, spinning
 # threads slow the two-thread test by an order of magnitude.
+# Under the sanitizers everything runs a few times slower: a longer timeout.
+if(DRYCELL_SANITIZE)
+  set(DRYCELL_TEST_TIMEOUT 600)
+else()
+  set(DRYCELL_TEST_TIMEOUT 120)
+endif()
+# The two longest stability runs (a porous grape tissue and a prescribed-
+# moisture cell driven far, ~half a minute each in Release) are labelled
+# no_sanitize: `make sanitize` leaves them out. They run the same step loop,
+# effects and guard the shorter tests run under the sanitizers, only for
+# longer, and would add most of the sanitizer run's time.
+set(DRYCELL_LONG_TESTS "HardCases.GrapePorousTissueDrivenToATenth:HardCases.PrescribedMoistureNeedsTheHalfStepDensity")
 gtest_discover_tests(drycell_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   DISCOVERY_TIMEOUT 30
-  PROPERTIES TIMEOUT 120 ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+  TEST_FILTER "-${DRYCELL_LONG_TESTS}"
+  PROPERTIES TIMEOUT ${DRYCELL_TEST_TIMEOUT} ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+gtest_discover_tests(drycell_tests
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  DISCOVERY_TIMEOUT 30
+  TEST_FILTER "${DRYCELL_LONG_TESTS}"
+  PROPERTIES TIMEOUT ${DRYCELL_TEST_TIMEOUT} ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE" LABELS no_sanitize)
 
 # The report scripts under checkout paths of several lengths (a gnuplot string-length bug once
 # broke CI's report only; see the script).
 add_test(NAME report_long_path COMMAND bash ${CMAKE_SOURCE_DIR}/tests/report_long_path.sh ${CMAKE_SOURCE_DIR})
-set_tests_properties(report_long_path PROPERTIES TIMEOUT 120)
+# Shell and gnuplot: no C++ of ours to sanitize beyond what the other tests run.
+set_tests_properties(report_long_path PROPERTIES TIMEOUT 120 LABELS no_sanitize)
 
 # The study engines end to end (tests/test_study_slurm.cpp): the smoke study through the local
 # runner and through real sbatch, results compared byte for byte. Skipped (GTEST_SKIP) when no
@@ -59,4 +82,4 @@ add_dependencies(drycell_study_slurm_test drycell drycell-study)
 gtest_discover_tests(drycell_study_slurm_test
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   DISCOVERY_TIMEOUT 30
-  PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+  PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE" LABELS no_sanitize)
