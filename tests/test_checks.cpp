@@ -207,6 +207,13 @@ TEST(Checks, EndpointInterpolatesOrExtrapolatesOnMeasuredMoisture) {
   EXPECT_NEAR(out.value, 0.65 + 0.5 * (0.01 - 0.3), 1e-12);
   c.states[2].x_measured = 0.45;  // the state held more water than named: the curve is read where it is
   EXPECT_NEAR(value_at_moisture(c, A, 0.45).value, 0.65, 1e-12);
+  // Ending at 0.45 the sweep spans 0.55, more than the 0.44 to go: extrapolated.
+  // Ending at 0.85 it spans 0.15 against 0.84 to go: too far.
+  EXPECT_TRUE(value_at_moisture(c, A, 0.01).extrapolated);
+  c.states[1].x_measured = 0.9, c.states[2].x_measured = 0.85;
+  const EndpointValue far = value_at_moisture(c, A, 0.01);
+  EXPECT_TRUE(far.too_far);
+  EXPECT_FALSE(std::isfinite(far.value));
   const Reference ref = load_reference(source_path("reference_data"));
   auto runs = healthy();
   auto cs = run_checks(runs, ref, CheckConfig{});

@@ -144,6 +144,13 @@ EndpointValue value_at_moisture(const CaseRun& c, const std::function<double(con
   const auto [xa, va] = pts[pts.size() - 2];
   const auto [xb, vb] = pts.back();
   if (xa == xb || x > xb) return out;
+  // No further than the sweep itself reaches: a line through two turgid
+  // states at X/X0 0.85 says nothing about 0.01.
+  out.from_x = xb;
+  if (xb - x > pts.front().first - xb) {
+    out.too_far = true;
+    return out;
+  }
   out.value = vb + (vb - va) * (x - xb) / (xb - xa);
   out.extrapolated = true;
   out.from_x = xb;
@@ -348,6 +355,9 @@ std::vector<CheckResult> run_checks(const std::vector<CaseRun>& runs, const Refe
       bool extrapolated = false;
       for (const auto* c : cs) {
         const EndpointValue e = value_at_moisture(*c, mit->second, p.x);
+        if (e.too_far)
+          measured += (measured.empty() ? "" : "; ") + c->variant + " ends at X/X0 " + fmt(e.from_x, 3) +
+                      ": too far to extrapolate";
         if (!std::isfinite(e.value)) continue;
         extrapolated = extrapolated || e.extrapolated;
         verdicts.push_back(std::abs(e.value - p.value) <= cfg.endpoint_band ? "PASS" : "FAIL");
@@ -358,7 +368,8 @@ std::vector<CheckResult> run_checks(const std::vector<CaseRun>& runs, const Refe
                     p.material + " " + scene, combine(verdicts), measured.empty() ? "no equilibrium states" : measured,
                     fmt(p.value) + " (" + p.kind + ")", "+-" + fmt(cfg.endpoint_band),
                     extrapolated ? "EXTRAPOLATED: the sweep ends above X/X0=" + fmt(p.x) +
-                                       "; linear in measured X/X0 through its last two equilibrium states"
+                                       "; linear in measured X/X0 through its last two equilibrium states, "
+                                       "never further than the sweep's own span"
                                  : "interpolated linearly in measured X/X0; stated as 'about': +-" +
                                        fmt(cfg.endpoint_band));
     }

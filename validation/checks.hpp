@@ -50,10 +50,12 @@ std::string combine(const std::vector<std::string>& verdicts);
 
 // A metric at moisture x on the case's measured-X/X0 curve (equilibrium
 // states): interpolated between the two states around x, or extrapolated
-// linearly through the last two when the sweep ends above x (flagged).
+// linearly through the last two when the sweep ends above x (flagged), but
+// not further below the last state than the sweep spans (too_far, NaN).
 struct EndpointValue {
   double value = NAN, from_x = NAN;
   bool extrapolated = false;
+  bool too_far = false;  // x lies further below the last state than the sweep spans
 };
 EndpointValue value_at_moisture(const CaseRun& c, const std::function<double(const StateRow&)>& m, double x);
 
