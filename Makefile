@@ -20,12 +20,13 @@ test: build
 # The test suite under AddressSanitizer and UndefinedBehaviorSanitizer, in its
 # own build folder. Tests labelled no_sanitize (long stability runs, several
 # times slower under the sanitizers, and exercising no code the others miss)
-# are left out; see tests/CMakeLists.txt.
+# are left out; see tests/CMakeLists.txt. A sanitizer report exits 86, so a
+# test of drycell's exit status (0, 1, 2) cannot take it for an answer.
 SANITIZE_BUILD ?= build-sanitize
 sanitize: deps
 	@cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=Release -DDRYCELL_SANITIZE=ON -DDRYCELL_BENCH=OFF >/dev/null
 	@cmake --build $(SANITIZE_BUILD) -j $(JOBS)
-	@cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
+	@cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1:exitcode=86 UBSAN_OPTIONS=print_stacktrace=1:exitcode=86 \
 	  ctest --output-on-failure -j $(JOBS) -LE no_sanitize
 
 # Builds only the two programs validation runs (not the tests or benchmarks).

@@ -59,7 +59,7 @@ class In {
     const auto n = pod<std::uint64_t>();
     need(n * sizeof(T));
     std::vector<T> v(n);
-    std::memcpy(v.data(), buf_.data() + at_, n * sizeof(T));
+    if (n) std::memcpy(v.data(), buf_.data() + at_, n * sizeof(T));  // an empty vector's data() may be null
     at_ += n * sizeof(T);
     return v;
   }
@@ -71,7 +71,7 @@ class In {
       throw std::runtime_error(path_ + ": " + what + ": " + std::to_string(n) + " values, the case has " +
                                std::to_string(m.size()));
     need(n * sizeof(double));
-    std::memcpy(m.data(), buf_.data() + at_, n * sizeof(double));
+    if (n) std::memcpy(m.data(), buf_.data() + at_, n * sizeof(double));
     at_ += n * sizeof(double);
   }
   bool at_end() const { return at_ == buf_.size(); }

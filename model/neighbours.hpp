@@ -37,8 +37,10 @@ class Neighbours {
   void build(const State& s);
 
   // Partners of particle i in a family: [begin, end) into index().
-  const int* begin(Family f, int i) const { return &idx_[fi(f)][off_[fi(f)][i]]; }
-  const int* end(Family f, int i) const { return &idx_[fi(f)][off_[fi(f)][i + 1]]; }
+  // data() + offset, not &v[offset]: a family with no pairs has an empty
+  // list, and indexing it is undefined (UBSan, make sanitize).
+  const int* begin(Family f, int i) const { return idx_[fi(f)].data() + off_[fi(f)][i]; }
+  const int* end(Family f, int i) const { return idx_[fi(f)].data() + off_[fi(f)][i + 1]; }
   bool has(Family f) const { return req_.wanted[fi(f)]; }
   // The particles with at least one partner in a family, ascending: force
   // loops of the sparse families (walls, fluid next to a wall) run over these
@@ -54,8 +56,8 @@ class Neighbours {
   // Simulation refreshes them after the geometry stage (h is final then).
   void update_sph_pairs(const State& s);
   int sph_count(int i) const { return sph_len_[i]; }
-  const int* sph_j(int i) const { return &sph_j_[off_[fi(Family::FluidFluid)][i]]; }
-  const double* sph_F(int i) const { return &sph_F_[off_[fi(Family::FluidFluid)][i]]; }
+  const int* sph_j(int i) const { return sph_j_.data() + off_[fi(Family::FluidFluid)][i]; }
+  const double* sph_F(int i) const { return sph_F_.data() + off_[fi(Family::FluidFluid)][i]; }
 
  private:
   static int fi(Family f) { return static_cast<int>(f); }
