@@ -168,18 +168,23 @@ TEST(Checks, ClaimWithinTheNoiseIsInconclusive) {
       }
   };
   auto runs = healthy();  // apple dense 0.65, porous05 0.685 at X/X0 = 0.3: 0.035 apart
-  scatter(runs, 0.2);     // standard error 0.032 a tissue: margin 0.091
-  auto c1 = find(run_checks(runs, ref, CheckConfig{}), "claim", "apple tissues");
-  ASSERT_NE(c1, nullptr);
-  EXPECT_EQ(c1->verdict, "INCONCLUSIVE") << c1->measured;
+  // find() points into the results: the row is copied before they go.
+  auto claim1 = [&] {
+    const auto cs = run_checks(runs, ref, CheckConfig{});
+    const CheckResult* c = find(cs, "claim", "apple tissues");
+    return c ? *c : CheckResult{};
+  };
+  scatter(runs, 0.2);  // standard error 0.032 a tissue: margin 0.091
+  CheckResult c1 = claim1();
+  EXPECT_EQ(c1.verdict, "INCONCLUSIVE") << c1.measured;
   scatter(runs, 0.01);  // margin 0.0045
-  c1 = find(run_checks(runs, ref, CheckConfig{}), "claim", "apple tissues");
-  EXPECT_EQ(c1->verdict, "PASS") << c1->measured;
+  c1 = claim1();
+  EXPECT_EQ(c1.verdict, "PASS") << c1.measured;
   for (auto& c : runs)
     if (c.material == "apple" && c.variant != "dense") c.states[2].A = 0.55;  // porous shrink more
   scatter(runs, 0.01);
-  c1 = find(run_checks(runs, ref, CheckConfig{}), "claim", "apple tissues");
-  EXPECT_EQ(c1->verdict, "FAIL") << c1->measured;
+  c1 = claim1();
+  EXPECT_EQ(c1.verdict, "FAIL") << c1.measured;
 }
 
 // The margin is the larger of the scatter and the resolution term: a
