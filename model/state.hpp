@@ -72,6 +72,9 @@ struct State {
   double mass_transferred = 0;  // integral of every fluid dm/dt so far (kg): the mass balance
   int n_fluid() const;
   int n_wall() const;
+  // Mean 2-D fluid particle area m/rho* (cell by cell, particles in index
+  // order: the same sum at any thread count); 0 without fluid.
+  double mean_fluid_area() const;
 };
 
 }  // namespace drycell

@@ -29,16 +29,12 @@ class ArtificialStress final : public Effect {
   void apply(State& s, const Neighbours& nb, double) override {
     auto& p = s.p;
     const int n = p.size();
+    const double v = s.mean_fluid_area();
+    if (v == 0) return;
     R_.assign(n, 0.0);
-    double v = 0;
-    long nf = 0;
     for (int i = 0; i < n; ++i)
-      if (p.is_fluid(i)) {
-        v += p.mass[i] / p.rho2d[i], ++nf;
-        if (p.pressure[i] < 0) R_[i] = kEpsilon * -p.pressure[i] / (p.rho[i] * p.rho[i]);
-      }
-    if (nf == 0) return;
-    const double inv_Wdp = 1.0 / kernel::W(std::sqrt(v / static_cast<double>(nf)), s.h);
+      if (p.is_fluid(i) && p.pressure[i] < 0) R_[i] = kEpsilon * -p.pressure[i] / (p.rho[i] * p.rho[i]);
+    const double inv_Wdp = 1.0 / kernel::W(std::sqrt(v), s.h);
 #pragma omp parallel for schedule(static) if (n > 2000)
     for (int i = 0; i < n; ++i) {
       const int m = nb.sph_count(i);
@@ -64,15 +60,12 @@ class ArtificialStress final : public Effect {
   // c^2 ~ 4 f_max^4 eps |P|/rho (f_max = W(0)/W(dp), the pair force's slope
   // at r -> 0): the acoustic limit 0.25 h/c with that speed.
   double dt_limit(const State& s) const override {
-    double v = 0, pmin = 0, rho = 0;
-    long nf = 0;
+    double pmin = 0, rho = 0;
     for (int i = 0; i < s.p.size(); ++i)
-      if (s.p.is_fluid(i)) {
-        v += s.p.mass[i] / s.p.rho2d[i], ++nf;
-        if (s.p.pressure[i] < pmin) pmin = s.p.pressure[i], rho = s.p.rho[i];
-      }
-    if (nf == 0 || pmin == 0) return std::numeric_limits<double>::infinity();
-    const double f = kernel::W(0.0, s.h) / kernel::W(std::sqrt(v / static_cast<double>(nf)), s.h);
+      if (s.p.is_fluid(i) && s.p.pressure[i] < pmin) pmin = s.p.pressure[i], rho = s.p.rho[i];
+    const double v = s.mean_fluid_area();
+    if (v == 0 || pmin == 0) return std::numeric_limits<double>::infinity();
+    const double f = kernel::W(0.0, s.h) / kernel::W(std::sqrt(v), s.h);
     const double c2 = 4.0 * f * f * f * f * kEpsilon * -pmin / rho;
     return 0.25 * s.h / std::sqrt(c2);
   }

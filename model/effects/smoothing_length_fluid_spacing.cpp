@@ -18,13 +18,8 @@ class SmoothingLengthFluidSpacing final : public Effect {
   std::string_view name() const override { return "smoothing_length_fluid_spacing"; }
   Stage stage() const override { return Stage::Geometry; }
   void apply(State& s, const Neighbours&, double) override {
-    const auto& p = s.p;
-    double v = 0;
-    long n = 0;
-    // Cell by cell, particles in index order: the same sum at any thread count.
-    for (const Cell& c : s.cells)
-      for (int i = c.fluid_begin; i < c.fluid_begin + c.fluid_count; ++i) v += p.mass[i] / p.rho2d[i], ++n;
-    if (n > 0) s.h = s.c.h0 / s.c.x0 * std::sqrt(v / static_cast<double>(n));
+    const double v = s.mean_fluid_area();
+    if (v > 0) s.h = s.c.h0 / s.c.x0 * std::sqrt(v);
   }
 };
 
