@@ -55,6 +55,9 @@ else
     else skip fig12_porosity "no porous tissue rows with a porosity_norm value"; fi
 fi
 
+if [ -r "$data/readings.dat" ]; then fig readings.gp fig_readings ""
+else skip fig_readings "readings.dat missing"; fi
+
 pc="$data/pictures.csv"
 if [ -r "$pc" ]; then
     # one line per picture: case <TAB> x (2 decimals) <TAB> path (relative paths: to DATADIR)

@@ -26,6 +26,7 @@ add_executable(drycell_tests
   test_cli.cpp
   test_probe.cpp
   test_fluid_spacing.cpp
+  test_readings.cpp
   test_study_stats.cpp
   test_study_plan.cpp
   test_study_report.cpp

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "helpers.hpp"
 #include "validation/checks.hpp"
@@ -139,12 +140,14 @@ TEST(Checks, MoistureHeldPassesMoistureKeptFails) {
   const Reference ref = load_reference(source_path("reference_data"));
   auto runs = healthy();
   for (auto& c : runs) c.reading = "prescribed_moisture";
-  auto cs = run_checks(runs, ref, CheckConfig{});
+  CheckConfig pm;
+  pm.judged_reading = "prescribed_moisture";
+  auto cs = run_checks(runs, ref, pm);
   const CheckResult* ok = find(cs, "moisture", "apple_dense_quick");
   ASSERT_NE(ok, nullptr);
   EXPECT_EQ(ok->verdict, "PASS") << ok->measured;
   runs[0].states[2].x_measured = 0.31;  // 0.01 more water than X/X0 = 0.3 names
-  cs = run_checks(runs, ref, CheckConfig{});
+  cs = run_checks(runs, ref, pm);
   const CheckResult* bad = find(cs, "moisture", "apple_dense_quick");
   ASSERT_NE(bad, nullptr);
   EXPECT_EQ(bad->verdict, "FAIL");
@@ -254,4 +257,42 @@ TEST(Checks, ClumpedFluidFailsTheOrderCheck) {
   runs[0].states.clear();
   cs = run_checks(runs, ref, CheckConfig{});
   EXPECT_EQ(find(cs, "fluid_order", "apple_dense_quick")->verdict, "NOT APPLICABLE");
+}
+
+// A case of the other reading, run beside the judged ones for the report's
+// comparison, gets its health checks in groups of its own, never required,
+// and changes no literature or claim verdict.
+TEST(Checks, OtherReadingIsShownNotJudged) {
+  const Reference ref = load_reference(source_path("reference_data"));
+  CheckConfig cfg;
+  cfg.required = {"consistency"};
+  const auto base = run_checks(healthy(), ref, cfg);
+  auto runs = healthy();
+  CaseRun pm = tissue("apple", "dense_prescribed", 0.9);
+  pm.reading = "prescribed_moisture";
+  pm.states[2].cell_consistency = {0.12, 0.02};  // past the paper's 3 %
+  runs.push_back(pm);
+  const auto cs = run_checks(runs, ref, cfg);
+  const CheckResult* c = find(cs, "consistency_other_reading", "apple_dense_prescribed_quick");
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->verdict, "FAIL");
+  EXPECT_FALSE(c->required);
+  EXPECT_EQ(find(cs, "consistency", "apple_dense_prescribed_quick"), nullptr);
+  // Judged on the prescribed reading instead, the same case is required and fails the profile.
+  cfg.judged_reading = "prescribed_moisture";
+  const CheckResult* r = find(run_checks(runs, ref, cfg), "consistency", "apple_dense_prescribed_quick");
+  ASSERT_NE(r, nullptr);
+  EXPECT_TRUE(r->required);
+  EXPECT_EQ(r->verdict, "FAIL");
+  // Every literature and claim verdict is what it was without the extra case.
+  auto judged = [](const std::vector<CheckResult>& v) {
+    std::map<std::string, std::string> m;
+    for (const auto& x : v)
+      if (x.group == "trend" || x.group == "endpoint" || x.group == "curve" || x.group == "claim" ||
+          x.group == "fresh_shape")
+        m[x.group + "|" + x.check + "|" + x.subject] = x.verdict + " " + x.measured;
+    return m;
+  };
+  EXPECT_FALSE(judged(base).empty());
+  EXPECT_EQ(judged(base), judged(cs));
 }

@@ -1,4 +1,4 @@
-add_library(drycell_validation STATIC results.cpp reference.cpp checks.cpp runner.cpp report_data.cpp)
+add_library(drycell_validation STATIC results.cpp reference.cpp checks.cpp runner.cpp report_data.cpp readings.cpp)
 target_include_directories(drycell_validation PUBLIC ${CMAKE_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(drycell_validation PUBLIC drycell_io Threads::Threads PRIVATE nlohmann_json::nlohmann_json)

@@ -21,6 +21,7 @@ struct Builder {
   std::vector<CheckResult>& out;
   const CheckConfig& cfg;
   int n = 0;
+  std::string group_suffix;  // appended to every group while set (cases of the other reading)
   void add(const std::string& group, const std::string& check, const std::string& subject, bool applicable, bool pass,
            const std::string& measured, const std::string& expected, const std::string& tol, const std::string& reason) {
     add_verdict(group, check, subject, !applicable ? "NOT APPLICABLE" : (pass ? "PASS" : "FAIL"), measured, expected,
@@ -30,8 +31,8 @@ struct Builder {
                    const std::string& verdict, const std::string& measured, const std::string& expected,
                    const std::string& tol, const std::string& reason) {
     CheckResult r;
-    r.id = group + "-" + std::to_string(++n);
-    r.group = group;
+    r.group = group + group_suffix;
+    r.id = r.group + "-" + std::to_string(++n);
     r.check = check;
     r.subject = subject;
     r.verdict = verdict;
@@ -39,7 +40,7 @@ struct Builder {
     r.expected = expected;
     r.tolerance = tol;
     r.reason = reason;
-    r.required = cfg.required.count(group) > 0;
+    r.required = cfg.required.count(r.group) > 0;
     out.push_back(r);
   }
 };
@@ -202,13 +203,19 @@ bool direction_matches(const std::string& lit, const std::string& model) {
   return !word.empty() && model == word;
 }
 
-std::vector<CheckResult> run_checks(const std::vector<CaseRun>& runs, const Reference& ref, const CheckConfig& cfg) {
+std::vector<CheckResult> run_checks(const std::vector<CaseRun>& all_runs, const Reference& ref, const CheckConfig& cfg) {
   std::vector<CheckResult> out;
   Builder b{out, cfg};
   const std::string tol_c = "+-" + fmt(cfg.consistency_tol);
 
   // --- Numerical health, per case -----------------------------------------
-  for (const auto& c : runs) {
+  // Cases of the other drying reading run beside the judged ones for the
+  // report's side-by-side comparison: their health is reported in groups of
+  // their own ("<group>_other_reading"), findings that do not fail the
+  // profile, so a profile is judged on the reading it names.
+  for (const auto& c : all_runs) {
+    const bool other = c.reading != cfg.judged_reading;
+    b.group_suffix = other ? "_other_reading" : "";
     double worst = 0;
     std::string where = "-";
     int n = 0;
@@ -284,6 +291,12 @@ std::vector<CheckResult> run_checks(const std::vector<CaseRun>& runs, const Refe
           prescribed ? "the paper's moisture-content approach: a dried state holds the water of its X/X0"
                      : "turgor-controlled reading: the cell keeps the water the mechanics allows (a finding, not required)");
   }
+
+  b.group_suffix.clear();
+  // Literature and the paper's claims are judged on the profile's reading only.
+  std::vector<CaseRun> runs;
+  for (const auto& c : all_runs)
+    if (c.reading == cfg.judged_reading) runs.push_back(c);
 
   // --- Literature: directions --------------------------------------------
   for (const auto& t : ref.trends) {

@@ -20,6 +20,10 @@ struct CheckResult {
 
 struct CheckConfig {
   std::set<std::string> required;  // groups whose FAIL fails the profile
+  // The drying reading the literature and claim checks judge ([checks]
+  // judged_reading of the profile); cases of the other reading are shown
+  // beside it and get health checks of their own, not required.
+  std::string judged_reading = "turgor_controlled";
   double consistency_tol = 0.03;   // the paper's +-3 %
   double moisture_tol = 0.005;     // |measured - nominal X/X0| (issue 13: +-0.005)
   double endpoint_band = 0.05;     // literature end points stated as "about"

@@ -61,6 +61,13 @@ int main(int argc, char** argv) {
     CheckConfig cfg;
     if (const toml::array* req = t["checks"]["required"].as_array())
       for (const auto& e : *req) cfg.required.insert(e.value_or(std::string()));
+    if (const toml::node* jr = t["checks"]["judged_reading"].node()) {
+      const auto v = jr->value<std::string>();
+      if (!v || (*v != "turgor_controlled" && *v != "prescribed_moisture"))
+        throw drycell::CaseError{pfile, "checks.judged_reading",
+                                 "must be \"turgor_controlled\" or \"prescribed_moisture\""};
+      cfg.judged_reading = *v;
+    }
 
     RunnerOptions ro;
     ro.drycell = build + "/app/drycell";
@@ -97,6 +104,8 @@ int main(int argc, char** argv) {
     rep.profile = name;
     rep.description = desc;
     rep.accuracy_md = accuracy_md;
+    rep.ref = &ref;
+    rep.judged_reading = cfg.judged_reading;
     rep.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     write_report_data(runs, checks, rep);
     int fig = 0;

@@ -9,6 +9,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/case_runner.hpp"
+#include "readings.hpp"
 
 namespace drycell::validation {
 namespace fs = std::filesystem;
@@ -175,6 +176,7 @@ std::string summary_md(const std::vector<CaseRun>& runs, const std::vector<Check
       << " | " << (std::isnan(a.first_fail) ? std::string("none") : std::to_string(a.first_fail).substr(0, 4) + " (" + clean(a.why) + ")")
       << " |\n";
   }
+  o << readings_md(runs, opt.ref ? *opt.ref : Reference{}, opt.judged_reading);
   if (!opt.accuracy_md.empty()) o << "\n" << opt.accuracy_md;
   o << "\n## Why each tolerance\n\n";
   std::string last;
@@ -197,6 +199,7 @@ void write_report_data(const std::vector<CaseRun>& runs, const std::vector<Check
   atomic_write(data + "/runs.csv", runs_csv(runs));
   atomic_write(data + "/pictures.csv", pictures_csv(runs));
   atomic_write(data + "/stability_map.csv", stability_csv(stability_runs(runs, opt)));
+  atomic_write(data + "/readings.dat", readings_data(runs, opt.ref ? *opt.ref : Reference{}));
   atomic_write(data + "/profile.txt", opt.profile + "\n" + opt.description + "\n");
   fs::copy_file(opt.root + "/reference_data/literature_points.csv", data + "/literature_points.csv",
                 fs::copy_options::overwrite_existing);

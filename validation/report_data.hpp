@@ -15,6 +15,8 @@ struct ReportOptions {
   std::string profile, description;
   double wall_time = 0;
   std::string accuracy_md;  // the accuracy-cost study's summary section, if the profile ran one
+  const Reference* ref = nullptr;  // literature points for the readings figure (none: no points)
+  std::string judged_reading = "turgor_controlled";
 };
 
 void write_report_data(const std::vector<CaseRun>& runs, const std::vector<CheckResult>& checks,

@@ -31,7 +31,7 @@ struct StateRow {
 struct CaseRun {
   std::string name, case_file, folder;
   std::string material, scene, variant, resolution;
-  std::string reading;  // drying reading of the case ("prescribed_moisture", "turgor_controlled")
+  std::string reading = "turgor_controlled";  // drying reading of the case (the loader's default; summary.json says)
   int expected_states = 0;
   bool reused = false;
   int exit_code = 0;
