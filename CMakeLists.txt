@@ -21,7 +21,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 
-# The git revision is written into every summary.json (provenance).
+# The git revision is written into every summary.json (provenance: io/provenance.hpp).
 execute_process(COMMAND git describe --always --dirty --abbrev=12
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE DRYCELL_GIT_REV
   OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)

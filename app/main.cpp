@@ -16,6 +16,7 @@
 
 #include "io/case_runner.hpp"
 #include "io/probe.hpp"
+#include "io/provenance.hpp"
 #include "io/scene.hpp"
 #include "model/registry.hpp"
 

@@ -35,7 +35,7 @@
 #include <string>
 #include <vector>
 
-#include "io/case_runner.hpp"
+#include "io/provenance.hpp"
 #include "io/scene.hpp"
 #include "model/drying.hpp"
 #include "model/geometry.hpp"
@@ -323,6 +323,7 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::AddCustomContext("drycell_git_revision", drycell::git_revision());
+  benchmark::AddCustomContext("drycell_build_flags", drycell::build_flags());
   benchmark::AddCustomContext("omp_max_threads", std::to_string(omp_get_max_threads()));
   benchmark::AddCustomContext("warm_steps", std::to_string(kWarmSteps));
   register_all();

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <filesystem>
 
-#include "case_runner.hpp"
 #include "model/registry.hpp"
+#include "run_folder.hpp"
 #include "toml_section.hpp"
 
 namespace drycell {

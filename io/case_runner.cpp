@@ -12,24 +12,13 @@
 #include "atomic_file.hpp"
 #include "checkpoint.hpp"
 #include "json.hpp"
+#include "provenance.hpp"
 #include "run_folder.hpp"
 #include "model/geometry.hpp"
 #include "snapshot.hpp"
 
-#ifndef DRYCELL_GIT_REV
-#define DRYCELL_GIT_REV "unknown"
-#endif
-
 namespace drycell {
 namespace fs = std::filesystem;
-
-std::string git_revision() { return DRYCELL_GIT_REV; }
-
-std::string state_folder_name(double x) {
-  std::ostringstream o;
-  o << "state_" << std::fixed << std::setprecision(2) << x;
-  return o.str();
-}
 
 namespace {
 
@@ -472,7 +461,7 @@ SceneResult run_scene(const Scene& sc, const RunOptions& opt) {
   Json j;
   j.begin_object();
   j.field("case", sc.name).field("case_file", sc.case_file).field("material", sc.material.name);
-  j.field("git_revision", git_revision()).field("threads", omp_get_max_threads());
+  j.field("git_revision", git_revision()).field("build", build_flags()).field("threads", omp_get_max_threads());
   j.field("wall_time_s", out.wall_time).field("all_equilibrium", out.all_equilibrium);
   j.begin_array("states");
   for (const auto& r : out.states) {

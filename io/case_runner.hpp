@@ -49,7 +49,5 @@ struct SweepInterrupted : std::runtime_error {
 SceneResult run_scene(const Scene& sc, const RunOptions& opt);
 // The set-up state a scene's sweep starts from (and checkpoints are read against).
 State scene_start_state(const Scene& sc);
-std::string state_folder_name(double x);
-std::string git_revision();
 
 }  // namespace drycell

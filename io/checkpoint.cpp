@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "atomic_file.hpp"
-#include "case_runner.hpp"
+#include "provenance.hpp"
 
 namespace drycell {
 namespace {

@@ -4,6 +4,8 @@
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 #include <sys/file.h>
 #include <unistd.h>
@@ -11,6 +13,12 @@
 
 namespace drycell {
 namespace fs = std::filesystem;
+
+std::string state_folder_name(double x) {
+  std::ostringstream o;
+  o << "state_" << std::fixed << std::setprecision(2) << x;
+  return o.str();
+}
 
 RunFolderLock::RunFolderLock(const std::string& dir) {
   const std::string path = dir + "/.lock";

@@ -7,6 +7,11 @@
 
 namespace drycell {
 
+// The folder of dryness state x in a run folder: state_<x with two decimals>.
+// The one definition: the writers, the loader (two states may not share a
+// folder) and the validation reader all use it.
+std::string state_folder_name(double x);
+
 class RunFolderLock {
  public:
   // Throws std::runtime_error naming the folder if another process holds it.

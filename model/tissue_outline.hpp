@@ -5,7 +5,7 @@
 #include <set>
 #include <vector>
 
-#include "geometry.hpp"
+#include "honeycomb.hpp"
 #include "state.hpp"
 
 namespace drycell {

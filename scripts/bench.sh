@@ -277,7 +277,7 @@ awk -F'\t' -v OFS='\t' '
 # them); its runs are shared with make validate and reused while unchanged.
 acc_ok=0
 if [ "$NO_ACCURACY" != 1 ]; then
-  if "$build/bench/drycell-accuracy" --study "$ACCURACY" --build "$build" --root "$root" --out "$OUT/accuracy" >&2; then
+  if "$build/validation/drycell-accuracy" --study "$ACCURACY" --build "$build" --root "$root" --out "$OUT/accuracy" >&2; then
     acc_ok=1
     echo ""
     echo "Accuracy-cost study ($ACCURACY): orders and the error/cost table"

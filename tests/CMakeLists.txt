@@ -83,3 +83,10 @@ gtest_discover_tests(drycell_study_slurm_test
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   DISCOVERY_TIMEOUT 30
   PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE" LABELS no_sanitize)
+
+# The include layers (tools/check_includes.py, docs/architecture.md): no include cycle among
+# our own units, and each folder includes only the layers below it. The self-test runs the
+# checker on a made-up tree with one cycle and one wrong-way include, which it must report.
+add_test(NAME IncludeLayers.NoCycleAndOneWay COMMAND python3 ${CMAKE_SOURCE_DIR}/tools/check_includes.py ${CMAKE_SOURCE_DIR})
+add_test(NAME IncludeLayers.CheckerFindsACycle COMMAND python3 ${CMAKE_SOURCE_DIR}/tools/check_includes.py --self-test)
+set_tests_properties(IncludeLayers.NoCycleAndOneWay IncludeLayers.CheckerFindsACycle PROPERTIES TIMEOUT 60)

@@ -1,11 +1,11 @@
 // The accuracy-cost study's input checks: a malformed study file is an error
-// naming the file, the key and the reason (bench/accuracy_study.hpp).
+// naming the file, the key and the reason (validation/accuracy/accuracy_study.hpp).
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "bench/accuracy_study.hpp"
+#include "validation/accuracy/accuracy_study.hpp"
 #include "helpers.hpp"
 
 namespace drycell {

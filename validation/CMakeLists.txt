@@ -2,6 +2,14 @@ add_library(drycell_validation STATIC results.cpp reference.cpp checks.cpp runne
 target_include_directories(drycell_validation PUBLIC ${CMAKE_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(drycell_validation PUBLIC drycell_io Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
+# The accuracy-cost study (always built: make validate draws its figure): study
+# files in bench/accuracy/*.toml, cases run through the runner above.
+add_library(drycell_accuracy STATIC accuracy/accuracy_study.cpp)
+target_link_libraries(drycell_accuracy PUBLIC drycell_validation)
+add_executable(drycell-accuracy accuracy/main.cpp)
+target_link_libraries(drycell-accuracy PRIVATE drycell_accuracy CLI11::CLI11)
+target_compile_definitions(drycell-accuracy PRIVATE DRYCELL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
 add_executable(drycell-validate main.cpp)
 target_link_libraries(drycell-validate PRIVATE drycell_validation drycell_accuracy CLI11::CLI11)
 target_compile_definitions(drycell-validate PRIVATE DRYCELL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -13,7 +13,7 @@
 #include <fstream>
 #include <iterator>
 
-#include "bench/accuracy_study.hpp"
+#include "validation/accuracy/accuracy_study.hpp"
 #include "checks.hpp"
 #include "io/scene.hpp"
 #include "report_data.hpp"

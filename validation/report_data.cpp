@@ -8,7 +8,8 @@
 #include <sys/wait.h>
 
 #include "io/atomic_file.hpp"
-#include "io/case_runner.hpp"
+#include "io/provenance.hpp"
+#include "io/run_folder.hpp"
 
 namespace drycell::validation {
 namespace fs = std::filesystem;
@@ -64,7 +65,7 @@ std::string pictures_csv(const std::vector<CaseRun>& runs) {
   for (const auto& r : runs) {
     if (r.scene != "tissue") continue;
     for (const auto& s : r.states) {
-      const std::string xyz = r.folder + "/" + state_dir_name(s.x_nominal) + "/final.xyz";
+      const std::string xyz = r.folder + "/" + state_folder_name(s.x_nominal) + "/final.xyz";
       if (fs::exists(xyz))
         o << r.name << "," << r.material << "," << r.variant << "," << std::fixed << std::setprecision(2) << s.x_nominal
           << "," << fs::absolute(xyz).string() << "\n";

@@ -7,16 +7,11 @@
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include "fccp.hpp"
+#include "io/run_folder.hpp"
 #include <sstream>
 #include <stdexcept>
 
 namespace drycell::validation {
-
-std::string state_dir_name(double x) {
-  std::ostringstream o;
-  o << "state_" << std::fixed << std::setprecision(2) << x;
-  return o.str();
-}
 
 double CaseRun::wall_time() const {
   double t = 0;
@@ -127,7 +122,7 @@ void read_results(CaseRun& run) {
     r.stop_reason = f[27];
     r.particles = std::atol(f[28].c_str()), r.cells = std::atol(f[29].c_str());
     r.diagnostic = f[30];
-    const std::string dir = run.folder + "/" + state_dir_name(r.x_nominal);
+    const std::string dir = run.folder + "/" + state_folder_name(r.x_nominal);
     read_cells(dir + "/cells.csv", r);
     read_state_summary(dir + "/summary.json", r, run.reading);
     run.states.push_back(std::move(r));

@@ -49,6 +49,5 @@ void parse_case_name(CaseRun& run);
 // Reads OUT/sweep.csv and each state's cells.csv. Throws std::runtime_error
 // naming the file when something is missing or malformed.
 void read_results(CaseRun& run);
-std::string state_dir_name(double x);
 
 }  // namespace drycell::validation

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "io/atomic_file.hpp"
+#include "io/run_folder.hpp"
 #include "io/scene.hpp"
 #include "io/toml_section.hpp"
 #include "validation/runner.hpp"
@@ -141,7 +142,7 @@ std::vector<Variant> run_study(const StudySpec& spec, const StudyOptions& opt) {
     vs[k].run = runs[k];
     validation::read_results(vs[k].run);
     if (const auto* last = vs[k].run.last()) {
-      const std::string sj = vs[k].run.folder + "/" + validation::state_dir_name(last->x_nominal) + "/summary.json";
+      const std::string sj = vs[k].run.folder + "/" + state_folder_name(last->x_nominal) + "/summary.json";
       std::smatch m;
       const std::string txt = fs::exists(sj) ? read_file(sj) : "";
       if (std::regex_search(txt, m, std::regex("\"dt_min_s\":\\s*([-+0-9.eE]+)"))) vs[k].dt_s = std::stod(m.str(1));
