@@ -41,6 +41,7 @@ endif()
 
 add_subdirectory(model)
 add_subdirectory(io)
+add_subdirectory(driver)
 add_subdirectory(app)
 add_subdirectory(validation)
 option(DRYCELL_BENCH "Build the Google Benchmark timings" ON)

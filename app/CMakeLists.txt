@@ -1,2 +1,2 @@
 add_executable(drycell main.cpp)
-target_link_libraries(drycell PRIVATE drycell_io CLI11::CLI11)
+target_link_libraries(drycell PRIVATE drycell_driver CLI11::CLI11)

@@ -14,8 +14,8 @@
 #include <omp.h>
 #include <unistd.h>
 
-#include "io/case_runner.hpp"
-#include "io/probe.hpp"
+#include "driver/probe.hpp"
+#include "driver/run.hpp"
 #include "io/provenance.hpp"
 #include "io/scene.hpp"
 #include "model/registry.hpp"
@@ -45,7 +45,7 @@ int cmd_run(const std::string& case_path, std::string out, int threads, bool qui
                    sc.name.c_str(), x, step, t, dist);
     };
   }
-  const SceneResult res = run_scene(sc, opt);
+  const SweepResult res = run_scene(sc, opt);
   if (tty) std::fprintf(stderr, "\n");
   if (!quiet) {
     for (const auto& r : res.states) {
@@ -65,7 +65,7 @@ int cmd_run(const std::string& case_path, std::string out, int threads, bool qui
 }
 
 // Runs the checkpointed state on and writes the per-cell, per-effect power
-// (io/probe.hpp). The run folder and its checkpoint are only read.
+// (driver/probe.hpp). The run folder and its checkpoint are only read.
 int cmd_probe(const std::string& case_path, drycell::ProbeOptions opt, int threads, const drycell::LoadOptions& lopt) {
   using namespace drycell;
   const Scene sc = load_scene(case_path, lopt);

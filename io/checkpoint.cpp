@@ -12,8 +12,9 @@
 namespace drycell {
 namespace {
 
-// Version 2 adds the checksum and the neighbour-list build count.
-constexpr char kMagic[8] = {'D', 'R', 'Y', 'C', 'K', 'P', 'T', '2'};
+// Version 2 adds the checksum and the neighbour-list build count; version 3
+// drops the finished states' folder names (state_folder_name gives them).
+constexpr char kMagic[8] = {'D', 'R', 'Y', 'C', 'K', 'P', 'T', '3'};
 
 class Out {
  public:
@@ -130,21 +131,22 @@ std::string scene_digest(const Scene& sc) { return files_digest({sc.case_file, s
 void write_checkpoint(const std::string& path, const SweepCheckpoint& ck) {
   Out o;
   o.str(ck.case_name), o.str(ck.case_digest), o.str(ck.revision);
-  o.pod<std::int32_t>(ck.state_index), o.pod(ck.x_prev), o.str(ck.sweep_csv);
-  o.pod<std::uint64_t>(ck.done.size());
-  for (const StateBrief& b : ck.done) {
+  const SweepPosition& sw = ck.sweep;
+  o.pod<std::int32_t>(sw.state_index), o.pod(sw.x_prev), o.str(ck.sweep_csv);
+  o.pod<std::uint64_t>(sw.done.size());
+  for (const StateBrief& b : sw.done) {
     o.pod(b.x_nominal), o.pod(b.x_measured), o.pod(b.A), o.pod(b.P), o.pod(b.steps), o.pod(b.sim_time);
     o.pod(b.wall_time), o.pod<std::uint8_t>(b.equilibrium), o.pod<std::uint8_t>(b.unstable);
-    o.str(b.stop_reason), o.str(b.folder), o.str(b.diagnostic);
+    o.str(b.stop_reason), o.str(b.diagnostic);
   }
-  o.pod<std::uint8_t>(ck.have_fresh);
-  if (ck.have_fresh) put_state(o, ck.fresh);
-  put_state(o, ck.state);
-  const RunProgress& g = ck.progress;
+  o.pod<std::uint8_t>(sw.have_fresh);
+  if (sw.have_fresh) put_state(o, sw.fresh);
+  put_state(o, sw.state);
+  const RunProgress& g = sw.progress;
   o.pod(g.start), o.pod(g.step0), o.pod(g.M_start), o.pod(g.moved_start), o.pod(g.dt), o.pod(g.dt_first);
   o.pod(g.dt_min), o.pod(g.dt_max), o.pod(g.wall_before), o.vec(g.detector);
   o.str(ck.series_csv);
-  o.pod<std::int64_t>(ck.neighbour_builds);
+  o.pod<std::int64_t>(sw.neighbour_builds);
   Out head;
   for (char ch : kMagic) head.pod(ch);
   head.pod<std::uint64_t>(fnv1a64(o.bytes()));
@@ -169,26 +171,27 @@ SweepCheckpoint read_checkpoint(const std::string& path, const Scene& sc, const 
   if (ck.revision != git_revision() && !any_revision)
     throw std::runtime_error(path + ": written by program revision " + ck.revision + ", this is " +
                              git_revision() + "; a resumed run would not match an uninterrupted one");
-  ck.state_index = in.pod<std::int32_t>(), ck.x_prev = in.pod<double>(), ck.sweep_csv = in.str();
-  ck.done.resize(in.pod<std::uint64_t>());
-  for (StateBrief& b : ck.done) {
+  SweepPosition& sw = ck.sweep;
+  sw.state_index = in.pod<std::int32_t>(), sw.x_prev = in.pod<double>(), ck.sweep_csv = in.str();
+  sw.done.resize(in.pod<std::uint64_t>());
+  for (StateBrief& b : sw.done) {
     b.x_nominal = in.pod<double>(), b.x_measured = in.pod<double>(), b.A = in.pod<double>();
     b.P = in.pod<double>(), b.steps = in.pod<long>(), b.sim_time = in.pod<double>();
     b.wall_time = in.pod<double>(), b.equilibrium = in.pod<std::uint8_t>(), b.unstable = in.pod<std::uint8_t>();
-    b.stop_reason = in.str(), b.folder = in.str(), b.diagnostic = in.str();
+    b.stop_reason = in.str(), b.diagnostic = in.str();
   }
-  ck.have_fresh = in.pod<std::uint8_t>();
-  if (ck.have_fresh) ck.fresh = base, get_state(in, ck.fresh, path);
-  ck.state = base;
-  get_state(in, ck.state, path);
-  RunProgress& g = ck.progress;
+  sw.have_fresh = in.pod<std::uint8_t>();
+  if (sw.have_fresh) sw.fresh = base, get_state(in, sw.fresh, path);
+  sw.state = base;
+  get_state(in, sw.state, path);
+  RunProgress& g = sw.progress;
   g.start = in.pod<double>(), g.step0 = in.pod<long>(), g.M_start = in.pod<double>();
   g.moved_start = in.pod<double>(), g.dt = in.pod<double>(), g.dt_first = in.pod<double>();
   g.dt_min = in.pod<double>(), g.dt_max = in.pod<double>(), g.wall_before = in.pod<double>();
   g.detector = in.vec<double>();
   ck.series_csv = in.str();
-  ck.neighbour_builds = in.pod<std::int64_t>();
-  if (ck.state_index < 0 || ck.state_index >= static_cast<int>(sc.states.size()) || !in.at_end())
+  sw.neighbour_builds = in.pod<std::int64_t>();
+  if (sw.state_index < 0 || sw.state_index >= static_cast<int>(sc.states.size()) || !in.at_end())
     throw std::runtime_error(path + ": inconsistent checkpoint (state index or trailing bytes)");
   return ck;
 }

@@ -8,32 +8,16 @@
 #include <string>
 #include <vector>
 
-#include "model/run_state.hpp"
+#include "model/sweep.hpp"
 #include "scene.hpp"
 
 namespace drycell {
 
-// A finished state, as much as the sweep summary needs.
-struct StateBrief {
-  double x_nominal = 1, x_measured = 1, A = 1, P = 1;
-  long steps = 0;
-  double sim_time = 0, wall_time = 0;
-  bool equilibrium = false, unstable = false;
-  std::string stop_reason, folder, diagnostic;
-};
-
 struct SweepCheckpoint {
   std::string case_name, case_digest, revision;
-  int state_index = 0;     // the state being run (index into Scene::states)
-  double x_prev = 1;       // the state it dries from
-  std::string sweep_csv;   // sweep.csv rows of the finished states
-  std::vector<StateBrief> done;
-  bool have_fresh = false;
-  State fresh;             // fresh equilibrium (reference for normalising)
-  State state;             // the state being run, at the checkpoint
-  RunProgress progress;
-  std::string series_csv;  // its time series so far
-  long neighbour_builds = 0;  // neighbour-list builds of the state so far (its summary's count)
+  SweepPosition sweep;     // where the sweep stands (model/sweep.hpp)
+  std::string sweep_csv;   // sweep.csv of the finished states (io/run_writer.hpp)
+  std::string series_csv;  // the running state's time series so far
 };
 
 // Digest of the case and material file contents: a checkpoint only resumes

@@ -7,6 +7,8 @@
 #include "model/geometry.hpp"
 #include "model/material.hpp"
 #include "model/run_state.hpp"
+#include "model/state.hpp"
+#include "model/sweep.hpp"
 #include "size_estimate.hpp"
 
 namespace drycell {
@@ -41,6 +43,13 @@ struct CaseError {
 };
 
 Scene load_scene(const std::string& case_path, const LoadOptions& opt = {});
+
+// What the drying sweep (model/sweep.hpp) reads of a scene.
+SweepPlan sweep_plan(const Scene& sc);
+// The set-up state a scene's sweep starts from (and checkpoints are read
+// against): the one copy of the set-up the run, the probe, the benchmarks
+// and the tests share.
+State scene_start_state(const Scene& sc);
 Material load_material(const std::string& path);
 
 }  // namespace drycell

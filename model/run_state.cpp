@@ -44,6 +44,13 @@ StateResult run_state(Simulation& sim, double x_from, double x_to, const DryingC
     res.stop_reason = "unstable";
     if (obs) obs->unstable(last_good, d);
   };
+  // The order within one pass is what bit-for-bit resume depends on: a
+  // checkpoint is taken first, at the top of a step, before apply_dryness,
+  // the checks and the step. A resumed run (just_resumed) enters the loop at
+  // that same point with the State, dt and detector of the checkpoint, so it
+  // does next exactly what the uninterrupted run did next; a checkpoint taken
+  // anywhere later would repeat or skip part of a pass. Sampling is read-only,
+  // so a resumed time series goes on where the saved one stopped.
   for (;;) {
     const long n = s.step - step0;
     if (obs && rc.checkpoint_interval > 0 && n > 0 && n % rc.checkpoint_interval == 0 && !just_resumed) {

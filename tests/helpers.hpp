@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "io/case_runner.hpp"
+#include "driver/run.hpp"
 #include "io/scene.hpp"
 #include "model/drying.hpp"
 #include "model/geometry.hpp"
@@ -56,7 +56,7 @@ inline std::filesystem::path fresh_temp_dir(const std::string& name) {
 }
 
 // run_scene into a fresh temporary folder `dir` (left in place for reading).
-inline SceneResult run_scene_in(const Scene& sc, const std::filesystem::path& dir) {
+inline SweepResult run_scene_in(const Scene& sc, const std::filesystem::path& dir) {
   std::filesystem::remove_all(dir);
   RunOptions opt;
   opt.out_dir = dir.string();

@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "helpers.hpp"
-#include "io/case_runner.hpp"
+#include "driver/run.hpp"
 
 namespace drycell {
 namespace {
@@ -74,7 +74,7 @@ class Checkpoint : public ::testing::TestWithParam<int> {};
 TEST_P(Checkpoint, ResumedEqualsUninterrupted) {
   const Scene sc = small_sweep();
   const fs::path root = test::fresh_temp_dir("drycell_ckpt_" + std::to_string(GetParam()));
-  const SceneResult a = test::run_scene_in(sc, root / "whole");
+  const SweepResult a = test::run_scene_in(sc, root / "whole");
   ASSERT_EQ(a.states.size(), 2u);
   EXPECT_FALSE(fs::exists(root / "whole" / "checkpoint.bin")) << "a finished sweep leaves no checkpoint";
 
@@ -85,7 +85,7 @@ TEST_P(Checkpoint, ResumedEqualsUninterrupted) {
   ASSERT_TRUE(fs::exists(root / "cut" / "checkpoint.bin"));
   cut.stop_after_checkpoints = 0;
   cut.resume = true;
-  const SceneResult b = run_scene(sc, cut);
+  const SweepResult b = run_scene(sc, cut);
   ASSERT_EQ(b.states.size(), 2u);
 
   // Where the stop fell: the state count finished before it.
@@ -113,7 +113,7 @@ INSTANTIATE_TEST_SUITE_P(StopPoints, Checkpoint, ::testing::Values(1, 4));
 
 TEST(Checkpoint, StopPointsCoverBothStates) {
   const fs::path root = test::fresh_temp_dir("drycell_ckpt_probe");
-  const SceneResult r = test::run_scene_in(small_sweep(), root);
+  const SweepResult r = test::run_scene_in(small_sweep(), root);
   ASSERT_EQ(r.states.size(), 2u);
   EXPECT_GT(r.states[0].result.steps, 700) << "checkpoint 1 must fall inside the fresh state";
   EXPECT_LT(r.states[0].result.steps, 4 * 700) << "checkpoint 4 must fall inside the dried state";
@@ -129,7 +129,7 @@ TEST(Snapshots, EveryIntervalOfEveryStateIsWritten) {
   sc.run.checkpoint_interval = 0;
   sc.run.snapshot_interval = 500;
   const fs::path root = test::fresh_temp_dir("drycell_snapshots");
-  const SceneResult r = test::run_scene_in(sc, root);
+  const SweepResult r = test::run_scene_in(sc, root);
   ASSERT_EQ(r.states.size(), 2u);
   for (size_t k = 0; k < 2; ++k) {
     const fs::path dir = root / (k == 0 ? "state_1.00" : "state_0.60") / "snapshots";

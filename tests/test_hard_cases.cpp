@@ -9,7 +9,7 @@
 #include <filesystem>
 
 #include "helpers.hpp"
-#include "io/case_runner.hpp"
+#include "driver/run.hpp"
 #include "model/run_state.hpp"
 
 namespace drycell {
@@ -25,7 +25,7 @@ TEST(HardCases, GrapeCellDriedToATenth) {
   sc.run.dt = 0;  // adaptive
   sc.run.dt_factor = 0.9;
   const fs::path dir = test::fresh_temp_dir("drycell_hard_cell");
-  const SceneResult res = test::run_scene_in(sc, dir);
+  const SweepResult res = test::run_scene_in(sc, dir);
   ASSERT_EQ(res.states.size(), 3u);
   double A_prev = 1.01;
   for (const auto& st : res.states) {
@@ -49,7 +49,7 @@ TEST(HardCases, SeparateSpringLimitsBlowUpCombinedDoNot) {
   const fs::path dir = test::fresh_temp_dir("drycell_hard_springs");
   for (bool combined : {false, true}) {
     sc.run.combine_wall_springs = combined;
-    const SceneResult res = test::run_scene_in(sc, dir);
+    const SweepResult res = test::run_scene_in(sc, dir);
     ASSERT_EQ(res.states.size(), 2u);
     const auto& dried = res.states[1].result;
     if (combined) {
@@ -76,7 +76,7 @@ TEST(HardCases, PrescribedMoistureNeedsTheHalfStepDensity) {
   const fs::path dir = test::fresh_temp_dir("drycell_hard_prescribed");
   for (bool half_step : {false, true}) {
     sc.run.half_step_density = half_step;
-    const SceneResult res = test::run_scene_in(sc, dir);
+    const SweepResult res = test::run_scene_in(sc, dir);
     ASSERT_EQ(res.states.size(), 2u);
     EXPECT_TRUE(res.states[0].result.equilibrium) << res.states[0].result.stop_reason;
     const auto& dried = res.states[1];

@@ -12,7 +12,7 @@
 #include <sstream>
 
 #include "helpers.hpp"
-#include "io/probe.hpp"
+#include "driver/probe.hpp"
 #include "model/effect_power.hpp"
 
 namespace drycell {

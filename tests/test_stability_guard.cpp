@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "helpers.hpp"
-#include "io/case_runner.hpp"
+#include "driver/run.hpp"
 #include "model/monitors.hpp"
 #include "model/run_state.hpp"
 #include "validation/results.hpp"
@@ -130,7 +130,7 @@ TEST(StabilityGuard, UnstableRunWritesNoResults) {
   const Scene sc = load_scene((dir / "case.toml").string());
   RunOptions opt;
   opt.out_dir = (dir / "out").string();
-  const SceneResult res = run_scene(sc, opt);
+  const SweepResult res = run_scene(sc, opt);
   ASSERT_EQ(res.states.size(), 1u);
   const auto& r = res.states[0].result;
   EXPECT_EQ(r.stop_reason, "unstable") << r.diag.message;
@@ -176,7 +176,7 @@ TEST(StabilityGuard, CaughtAfterARebuildBetweenChecks) {
   const auto dir = test::fresh_temp_dir("guard_after_rebuild");
   RunOptions opt;
   opt.out_dir = (dir / "out").string();
-  const SceneResult res = run_scene(sc, opt);
+  const SweepResult res = run_scene(sc, opt);
   ASSERT_EQ(res.states.size(), 1u);
   const auto& d = res.states[0].result.diag;
   ASSERT_TRUE(d.unstable);

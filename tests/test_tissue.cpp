@@ -7,7 +7,7 @@
 #include <set>
 
 #include "helpers.hpp"
-#include "io/case_runner.hpp"
+#include "driver/run.hpp"
 #include "model/monitors.hpp"
 
 using namespace drycell;
@@ -123,7 +123,7 @@ TEST(TissueRun, DriedDenseTissueCellsNeverInterpenetrate) {
   sc.states = {1.0, 0.4};
   sc.name = "apple_mini_dense_test";
   const fs::path dir = test::fresh_temp_dir("drycell_tissue_test");
-  const SceneResult res = test::run_scene_in(sc, dir);
+  const SweepResult res = test::run_scene_in(sc, dir);
   ASSERT_EQ(res.states.size(), 2u);
   for (const auto& st : res.states) {
     EXPECT_NE(st.result.stop_reason, "unstable") << st.result.diag.message;

@@ -4,10 +4,10 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "atomic_file.hpp"
-#include "case_runner.hpp"
-#include "checkpoint.hpp"
+#include "io/atomic_file.hpp"
+#include "io/checkpoint.hpp"
 #include "model/effect_power.hpp"
+#include "model/sweep.hpp"
 
 namespace drycell {
 namespace {
@@ -68,9 +68,12 @@ ProbeResult probe_checkpoint(const Scene& sc, const ProbeOptions& opt) {
                              std::to_string(sc.run.check_interval) + ")");
   if (opt.steps <= 0) throw std::runtime_error("--steps must be positive");
   SweepCheckpoint ck = read_checkpoint(opt.run_dir + "/checkpoint.bin", sc, scene_start_state(sc), true);
-  const double x = sc.states[ck.state_index];
-  const auto& effects = x >= 1.0 ? sc.effects_fresh : sc.effects_dried;
-  Simulation sim(std::move(ck.state), effects);
+  SweepPosition& at = ck.sweep;
+  // The state's effects and ramp exactly as the sweep chooses them.
+  const SweepPlan plan = sweep_plan(sc);
+  const double x = plan.states[at.state_index];
+  const auto& effects = plan.effects_at(x);
+  Simulation sim(std::move(at.state), effects);
   RunControl rc = sc.run;
   rc.checkpoint_interval = 0;
   rc.snapshot_interval = 0;
@@ -79,11 +82,9 @@ ProbeResult probe_checkpoint(const Scene& sc, const ProbeOptions& opt) {
   res.x_over_x0 = x;
   res.first_step = sim.state().step;
   res.checkpoint_revision = ck.revision;
-  rc.max_steps = (res.first_step - ck.progress.step0) + opt.steps;
-  DryingControl dry = sc.drying;
-  if (x >= 1.0) dry.ramp_time = 0;
+  rc.max_steps = (res.first_step - at.progress.step0) + opt.steps;
   ProbeObserver obs(effects);
-  const StateResult r = run_state(sim, ck.x_prev, x, dry, rc, &obs, &ck.progress);
+  const StateResult r = run_state(sim, at.x_prev, x, plan.drying_at(x), rc, &obs, &at.progress);
   res.last_step = sim.state().step;
   res.rows = obs.rows();
   res.stop_reason = r.stop_reason + (r.diag.unstable ? " (" + r.diag.message + ")" : "");

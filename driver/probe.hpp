@@ -4,10 +4,11 @@
 // every few steps splits the force on every cell by effect: the power each
 // effect puts into the cell's fluid and its wall (sum of f_e . v), beside the
 // cell's kinetic energy, pressure residual and cell-cell contacts. A burst of
-// kinetic energy in one cell then shows which effect drove it.
+// kinetic energy in one cell then shows which effect drove it. Part of the
+// driver: the checkpoint (io/checkpoint.hpp) read back into a state run on.
 #include <string>
 
-#include "scene.hpp"
+#include "io/scene.hpp"
 
 namespace drycell {
 
