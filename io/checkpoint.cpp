@@ -2,9 +2,8 @@
 
 #include <cstdint>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "atomic_file.hpp"
 #include "provenance.hpp"
@@ -16,10 +15,17 @@ namespace {
 // drops the finished states' folder names (state_folder_name gives them).
 constexpr char kMagic[8] = {'D', 'R', 'Y', 'C', 'K', 'P', 'T', '3'};
 
+// Saving and loading go through the same field lists below (state_fields,
+// checkpoint_fields), once with Out and once with In: a field added there is
+// saved and loaded, and the two can never disagree on the layout.
 class Out {
  public:
+  static constexpr bool loading = false;
   template <class T>
   void pod(const T& v) { buf_.append(reinterpret_cast<const char*>(&v), sizeof(T)); }
+  // Stored as S (a fixed width), held as T.
+  template <class S, class T>
+  void as(const T& v) { pod(static_cast<S>(v)); }
   void str(const std::string& s) { pod<std::uint64_t>(s.size()), buf_.append(s); }
   template <class T>
   void vec(const std::vector<T>& v) {
@@ -27,10 +33,15 @@ class Out {
     buf_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
   }
   template <class M>
-  void mat(const M& m) {
+  void mat(const M& m, const char*) {
     pod<std::uint64_t>(m.size());
     buf_.append(reinterpret_cast<const char*>(m.data()), m.size() * sizeof(double));
   }
+  // A count the set-up fixes (particles, cells): written; checked on loading.
+  void count(std::int64_t n, const char*) { pod(n); }
+  // A list whose length the checkpoint decides (the finished states).
+  template <class T>
+  void list_size(const std::vector<T>& v) { pod<std::uint64_t>(v.size()); }
   const std::string& bytes() const { return buf_; }
 
  private:
@@ -39,41 +50,61 @@ class Out {
 
 class In {
  public:
+  static constexpr bool loading = true;
   In(std::string bytes, std::string path) : buf_(std::move(bytes)), path_(std::move(path)) {}
   template <class T>
-  T pod() {
+  void pod(T& v) {
     need(sizeof(T));
-    T v;
     std::memcpy(&v, buf_.data() + at_, sizeof(T));
     at_ += sizeof(T);
-    return v;
   }
-  std::string str() {
-    const auto n = pod<std::uint64_t>();
+  template <class S, class T>
+  void as(T& v) {
+    S s;
+    pod(s);
+    v = static_cast<T>(s);
+  }
+  void str(std::string& s) {
+    std::uint64_t n = 0;
+    pod(n);
     need(n);
-    std::string s = buf_.substr(at_, n);
+    s = buf_.substr(at_, n);
     at_ += n;
-    return s;
   }
   template <class T>
-  std::vector<T> vec() {
-    const auto n = pod<std::uint64_t>();
+  void vec(std::vector<T>& v) {
+    std::uint64_t n = 0;
+    pod(n);
     need(n * sizeof(T));
-    std::vector<T> v(n);
+    v.resize(n);
     if (n) std::memcpy(v.data(), buf_.data() + at_, n * sizeof(T));  // an empty vector's data() may be null
     at_ += n * sizeof(T);
-    return v;
   }
   // Into an Eigen object of the size the set-up state already has.
   template <class M>
   void mat(M& m, const char* what) {
-    const auto n = pod<std::uint64_t>();
+    std::uint64_t n = 0;
+    pod(n);
     if (n != static_cast<std::uint64_t>(m.size()))
       throw std::runtime_error(path_ + ": " + what + ": " + std::to_string(n) + " values, the case has " +
                                std::to_string(m.size()));
     need(n * sizeof(double));
     if (n) std::memcpy(m.data(), buf_.data() + at_, n * sizeof(double));
     at_ += n * sizeof(double);
+  }
+  void count(std::int64_t expected, const char* what) {
+    std::int64_t n = 0;
+    pod(n);
+    if (n != expected)
+      throw std::runtime_error(path_ + ": " + what + ": " + std::to_string(n) + " in the checkpoint, the case sets up " +
+                               std::to_string(expected));
+  }
+  template <class T>
+  void list_size(std::vector<T>& v) {
+    std::uint64_t n = 0;
+    pod(n);
+    if (n > buf_.size()) throw std::runtime_error(path_ + ": truncated checkpoint");  // each entry takes bytes
+    v.resize(n);
   }
   bool at_end() const { return at_ == buf_.size(); }
 
@@ -85,44 +116,46 @@ class In {
   size_t at_ = 0;
 };
 
-// The fields that change while a sweep runs; the rest comes from the set-up.
-void put_state(Out& o, const State& s) {
-  const Particles& p = s.p;
-  o.pod<std::int64_t>(p.size());
-  o.mat(p.x), o.mat(p.v), o.mat(p.f), o.mat(p.mass), o.mat(p.rho2d), o.mat(p.rho), o.mat(p.pressure);
-  o.mat(p.drho2d), o.mat(p.dmass);
-  o.pod<std::int64_t>(static_cast<std::int64_t>(s.cells.size()));
-  for (const Cell& c : s.cells) {
-    o.pod(c.Z), o.pod(c.Z_prev), o.pod(c.dZdt), o.pod(c.P_T), o.pod(c.Pi), o.pod(c.x_over_x0), o.pod(c.dx_dt);
-    o.vec(c.L0), o.vec(c.L_turgid), o.vec(c.theta0), o.pod(c.wall_mass_fresh), o.vec(c.fluid_mass_fresh);
-    o.pod(c.area), o.pod(c.perimeter), o.pod(c.lambda_mean);
+// The fields of a State that change while a sweep runs; the rest (material,
+// constants, bonds, pores) comes from the set-up. S is State or const State.
+template <class A, class S>
+void state_fields(A& a, S& s) {
+  auto& p = s.p;
+  a.count(p.size(), "particles");
+  a.mat(p.x, "x"), a.mat(p.v, "v"), a.mat(p.f, "f"), a.mat(p.mass, "mass"), a.mat(p.rho2d, "rho2d");
+  a.mat(p.rho, "rho"), a.mat(p.pressure, "pressure"), a.mat(p.drho2d, "drho2d"), a.mat(p.dmass, "dmass");
+  a.count(static_cast<std::int64_t>(s.cells.size()), "cells");
+  for (auto& c : s.cells) {
+    a.pod(c.Z), a.pod(c.Z_prev), a.pod(c.dZdt), a.pod(c.P_T), a.pod(c.Pi), a.pod(c.x_over_x0), a.pod(c.dx_dt);
+    a.vec(c.L0), a.vec(c.L_turgid), a.vec(c.theta0), a.pod(c.wall_mass_fresh), a.vec(c.fluid_mass_fresh);
+    a.pod(c.area), a.pod(c.perimeter), a.pod(c.lambda_mean);
   }
-  o.pod(s.h), o.pod(s.D_setup), o.pod(s.time), o.pod(s.step), o.pod(s.mass_transferred);
+  a.pod(s.h), a.pod(s.D_setup), a.pod(s.time), a.pod(s.step), a.pod(s.mass_transferred);
 }
 
-void get_state(In& in, State& s, const std::string& path) {
-  Particles& p = s.p;
-  const auto n = in.pod<std::int64_t>();
-  if (n != p.size())
-    throw std::runtime_error(path + ": particles: " + std::to_string(n) + " in the checkpoint, the case sets up " +
-                             std::to_string(p.size()));
-  in.mat(p.x, "x"), in.mat(p.v, "v"), in.mat(p.f, "f"), in.mat(p.mass, "mass"), in.mat(p.rho2d, "rho2d");
-  in.mat(p.rho, "rho"), in.mat(p.pressure, "pressure"), in.mat(p.drho2d, "drho2d"), in.mat(p.dmass, "dmass");
-  const auto nc = in.pod<std::int64_t>();
-  if (nc != static_cast<std::int64_t>(s.cells.size()))
-    throw std::runtime_error(path + ": cells: " + std::to_string(nc) + " in the checkpoint, the case sets up " +
-                             std::to_string(s.cells.size()));
-  for (Cell& c : s.cells) {
-    c.Z = in.pod<double>(), c.Z_prev = in.pod<double>(), c.dZdt = in.pod<double>();
-    c.P_T = in.pod<double>(), c.Pi = in.pod<double>(), c.x_over_x0 = in.pod<double>(), c.dx_dt = in.pod<double>();
-    c.L0 = in.vec<double>(), c.L_turgid = in.vec<double>(), c.theta0 = in.vec<double>();
-    c.wall_mass_fresh = in.pod<double>(), c.fluid_mass_fresh = in.vec<double>();
-    c.area = in.pod<double>(), c.perimeter = in.pod<double>(), c.lambda_mean = in.pod<double>();
+// Everything after the case name, digest and revision (read first, to refuse
+// a foreign checkpoint before anything else). C is SweepCheckpoint or const.
+// `base`: the set-up state a loaded State starts from.
+template <class A, class C>
+void checkpoint_fields(A& a, C& ck, const State* base) {
+  auto& sw = ck.sweep;
+  a.template as<std::int32_t>(sw.state_index), a.pod(sw.x_prev), a.str(ck.sweep_csv);
+  a.list_size(sw.done);
+  for (auto& b : sw.done) {
+    a.pod(b.x_nominal), a.pod(b.x_measured), a.pod(b.A), a.pod(b.P), a.pod(b.steps), a.pod(b.sim_time);
+    a.pod(b.wall_time), a.template as<std::uint8_t>(b.equilibrium), a.template as<std::uint8_t>(b.unstable);
+    a.str(b.stop_reason), a.str(b.diagnostic);
   }
-  s.h = in.pod<double>(), s.D_setup = in.pod<double>(), s.time = in.pod<double>();
-  s.step = in.pod<long>(), s.mass_transferred = in.pod<double>();
+  a.template as<std::uint8_t>(sw.have_fresh);
+  if constexpr (A::loading) sw.fresh = *base, sw.state = *base;
+  if (sw.have_fresh) state_fields(a, sw.fresh);
+  state_fields(a, sw.state);
+  auto& g = sw.progress;
+  a.pod(g.start), a.pod(g.step0), a.pod(g.M_start), a.pod(g.moved_start), a.pod(g.dt), a.pod(g.dt_first);
+  a.pod(g.dt_min), a.pod(g.dt_max), a.pod(g.wall_before), a.vec(g.detector);
+  a.str(ck.series_csv);
+  a.template as<std::int64_t>(sw.neighbour_builds);
 }
-
 
 }  // namespace
 
@@ -131,22 +164,7 @@ std::string scene_digest(const Scene& sc) { return files_digest({sc.case_file, s
 void write_checkpoint(const std::string& path, const SweepCheckpoint& ck) {
   Out o;
   o.str(ck.case_name), o.str(ck.case_digest), o.str(ck.revision);
-  const SweepPosition& sw = ck.sweep;
-  o.pod<std::int32_t>(sw.state_index), o.pod(sw.x_prev), o.str(ck.sweep_csv);
-  o.pod<std::uint64_t>(sw.done.size());
-  for (const StateBrief& b : sw.done) {
-    o.pod(b.x_nominal), o.pod(b.x_measured), o.pod(b.A), o.pod(b.P), o.pod(b.steps), o.pod(b.sim_time);
-    o.pod(b.wall_time), o.pod<std::uint8_t>(b.equilibrium), o.pod<std::uint8_t>(b.unstable);
-    o.str(b.stop_reason), o.str(b.diagnostic);
-  }
-  o.pod<std::uint8_t>(sw.have_fresh);
-  if (sw.have_fresh) put_state(o, sw.fresh);
-  put_state(o, sw.state);
-  const RunProgress& g = sw.progress;
-  o.pod(g.start), o.pod(g.step0), o.pod(g.M_start), o.pod(g.moved_start), o.pod(g.dt), o.pod(g.dt_first);
-  o.pod(g.dt_min), o.pod(g.dt_max), o.pod(g.wall_before), o.vec(g.detector);
-  o.str(ck.series_csv);
-  o.pod<std::int64_t>(sw.neighbour_builds);
+  checkpoint_fields(o, ck, nullptr);
   Out head;
   for (char ch : kMagic) head.pod(ch);
   head.pod<std::uint64_t>(fnv1a64(o.bytes()));
@@ -164,34 +182,16 @@ SweepCheckpoint read_checkpoint(const std::string& path, const Scene& sc, const 
     throw std::runtime_error(path + ": checksum mismatch: the checkpoint is damaged; run without --resume to start over");
   In in(bytes.substr(kHead), path);
   SweepCheckpoint ck;
-  ck.case_name = in.str(), ck.case_digest = in.str(), ck.revision = in.str();
+  in.str(ck.case_name), in.str(ck.case_digest), in.str(ck.revision);
   if (ck.case_name != sc.name || ck.case_digest != scene_digest(sc))
     throw std::runtime_error(path + ": written for case " + ck.case_name + " (digest " + ck.case_digest +
                              "), not for the case file as it is now; run without --resume to start over");
   if (ck.revision != git_revision() && !any_revision)
     throw std::runtime_error(path + ": written by program revision " + ck.revision + ", this is " +
                              git_revision() + "; a resumed run would not match an uninterrupted one");
-  SweepPosition& sw = ck.sweep;
-  sw.state_index = in.pod<std::int32_t>(), sw.x_prev = in.pod<double>(), ck.sweep_csv = in.str();
-  sw.done.resize(in.pod<std::uint64_t>());
-  for (StateBrief& b : sw.done) {
-    b.x_nominal = in.pod<double>(), b.x_measured = in.pod<double>(), b.A = in.pod<double>();
-    b.P = in.pod<double>(), b.steps = in.pod<long>(), b.sim_time = in.pod<double>();
-    b.wall_time = in.pod<double>(), b.equilibrium = in.pod<std::uint8_t>(), b.unstable = in.pod<std::uint8_t>();
-    b.stop_reason = in.str(), b.diagnostic = in.str();
-  }
-  sw.have_fresh = in.pod<std::uint8_t>();
-  if (sw.have_fresh) sw.fresh = base, get_state(in, sw.fresh, path);
-  sw.state = base;
-  get_state(in, sw.state, path);
-  RunProgress& g = sw.progress;
-  g.start = in.pod<double>(), g.step0 = in.pod<long>(), g.M_start = in.pod<double>();
-  g.moved_start = in.pod<double>(), g.dt = in.pod<double>(), g.dt_first = in.pod<double>();
-  g.dt_min = in.pod<double>(), g.dt_max = in.pod<double>(), g.wall_before = in.pod<double>();
-  g.detector = in.vec<double>();
-  ck.series_csv = in.str();
-  sw.neighbour_builds = in.pod<std::int64_t>();
-  if (sw.state_index < 0 || sw.state_index >= static_cast<int>(sc.states.size()) || !in.at_end())
+  checkpoint_fields(in, ck, &base);
+  const int k = ck.sweep.state_index;
+  if (k < 0 || k >= static_cast<int>(sc.states.size()) || !in.at_end())
     throw std::runtime_error(path + ": inconsistent checkpoint (state index or trailing bytes)");
   return ck;
 }

@@ -10,66 +10,27 @@
 #include "json.hpp"
 #include "provenance.hpp"
 #include "run_folder.hpp"
+#include "run_tables.hpp"
 #include "snapshot.hpp"
 
 namespace drycell {
 namespace fs = std::filesystem;
 namespace {
 
-const char* kSeriesHeader =
-    "step,time_s,dt_s,x_over_x0_target,mean_A_m2,mean_P_m,mean_D_m,mean_R,mean_EL,mean_C,"
-    "mean_pressure_Pa,pressure_residual,fluid_mass_kg,kinetic_energy_J,v_rms_m_s,"
-    "consistency_interior,consistency_all,eq_distance,eq_pressure,eq_mass,eq_area,eq_speed,"
-    "eq_pressure_cell,eq_area_cell\n";
-
 std::string cells_csv(const State& s, const SystemMetrics& m, const SystemMetrics* fresh) {
   std::ostringstream o;
-  o << std::setprecision(9);
-  o << "cell,slot,on_boundary,A_m2,P_m,D_m,R,major_m,minor_m,EL,C,A_over_A0,P_over_P0,D_over_D0,R_over_R0,"
-       "EL_over_EL0,C_over_C0,pressure_Pa,fluid_mass_kg,x_over_x0_measured,Z_m,consistency_interior_mean,"
-       "consistency_interior_min,consistency_interior_max,consistency_all_mean,consistency_all_min,"
-       "consistency_all_max,n_interior,fluid_fill,nearest_neighbour_ratio,fluid_mass_spread,h_over_spacing\n";
-  for (size_t k = 0; k < m.cells.size(); ++k) {
-    const auto& c = m.cells[k];
-    const Shape& a = c.shape;
-    const Shape b = fresh ? fresh->cells[k].shape : a;
-    const double M0 = fresh ? fresh->cells[k].fluid_mass : c.fluid_mass;
-    o << k << "," << s.cells[k].slot << "," << (s.cells[k].on_boundary ? 1 : 0) << "," << a.A << "," << a.P
-      << "," << a.D << "," << a.R << "," << a.major << "," << a.minor << "," << a.EL << "," << a.C << ","
-      << a.A / b.A << "," << a.P / b.P << "," << a.D / b.D << "," << a.R / b.R << "," << a.EL / b.EL << ","
-      << a.C / b.C << "," << c.pressure << "," << c.fluid_mass << "," << c.fluid_mass / M0 << "," << c.Z << ","
-      << c.consistency.mean_interior << "," << c.consistency.min_interior << "," << c.consistency.max_interior
-      << "," << c.consistency.mean_all << "," << c.consistency.min_all << "," << c.consistency.max_all << ","
-      << c.consistency.n_interior << "," << c.order.fill << "," << c.order.nearest_ratio << ","
-      << c.order.mass_spread << "," << c.order.h_over_spacing << "\n";
-  }
+  o << std::setprecision(9) << csv_header(cell_columns());
+  for (size_t k = 0; k < m.cells.size(); ++k) write_csv_row(o, cell_columns(), CellRowData{s, m, fresh, k});
   return o.str();
 }
 
-struct ConsistencySummary {
-  double interior_mean = 0, interior_min = 0, interior_max = 0, all_mean = 0, all_min = 0, all_max = 0;
-};
-
-ConsistencySummary summarise_consistency(const SystemMetrics& m) {
-  ConsistencySummary c;
-  c.interior_min = c.all_min = INFINITY;
-  c.interior_max = c.all_max = -INFINITY;
-  int ni = 0;
-  for (const auto& cm : m.cells) {
-    const auto& k = cm.consistency;
-    c.all_mean += k.mean_all / m.cells.size();
-    c.all_min = std::min(c.all_min, k.min_all);
-    c.all_max = std::max(c.all_max, k.max_all);
-    if (k.n_interior) {
-      c.interior_mean += k.mean_interior;
-      ++ni;
-      c.interior_min = std::min(c.interior_min, k.mean_interior);
-      c.interior_max = std::max(c.interior_max, k.mean_interior);
-    }
-  }
-  c.interior_mean = ni ? c.interior_mean / ni : NAN;
-  if (!ni) c.interior_min = c.interior_max = NAN;
-  return c;
+// Nothing unstable is reported as a result: its measured columns are NaN;
+// the run columns and the diagnostic say what happened.
+std::string sweep_row(const StateRecord& r, const State& s) {
+  std::ostringstream o;
+  o << std::setprecision(9);
+  write_csv_row(o, sweep_columns(), SweepRowData{r, s, summarise_consistency(r.result.final)}, r.result.diag.unstable);
+  return o.str();
 }
 
 void normalised_json(Json& j, const std::string& key, const Normalised& n) {
@@ -201,47 +162,10 @@ std::string state_summary(const Scene& sc, const State& s, const StateRecord& re
   return j.str();
 }
 
-// Free text in a CSV cell: no commas or line breaks.
-std::string csv_text(std::string t) {
-  for (char& c : t)
-    if (c == ',' || c == '\n') c = ';';
-  return t;
-}
-
-std::string sweep_header() {
-  return "x_over_x0_nominal,x_over_x0_measured,A_over_A0,D_over_D0,P_over_P0,R_over_R0,EL_over_EL0,C_over_C0,"
-         "interior_A_over_A0,interior_D_over_D0,interior_P_over_P0,interior_R_over_R0,interior_EL_over_EL0,"
-         "interior_C_over_C0,porosity,porosity_over_porosity0,pore_A_over_A0,tissue_A_over_A0,mass_balance_error,mean_pressure_Pa,pressure_residual,consistency_interior,consistency_all,steps,"
-         "simulated_time_s,wall_time_s,equilibrium,stop_reason,particles,cells,diagnostic\n";
-}
-
-std::string sweep_row(const StateRecord& r, const State& s) {
-  std::ostringstream o;
-  o << std::setprecision(9);
-  const auto cs = summarise_consistency(r.result.final);
-  const Normalised &a = r.all, &i = r.interior;
-  o << r.result.x_nominal;
-  if (r.result.diag.unstable) {
-    // Nothing unstable is reported as a result: the 22 measured columns are
-    // NaN; the run columns and the diagnostic say what happened.
-    for (int k = 0; k < 22; ++k) o << ",nan";
-  } else {
-    o << "," << a.x_measured << "," << a.A << "," << a.D << "," << a.P << "," << a.R << "," << a.EL << "," << a.C
-      << "," << i.A << "," << i.D << "," << i.P << "," << i.R << "," << i.EL << "," << i.C << "," << r.porosity
-      << "," << r.porosity_norm << "," << r.pore_area_norm << "," << r.tissue_area_norm << "," << r.result.mass_balance
-      << "," << r.result.final.mean_pressure << "," << r.result.final.mean_residual << "," << cs.interior_mean << ","
-      << cs.all_mean;
-  }
-  o << "," << r.result.steps << "," << r.result.sim_time << "," << r.result.wall_time << ","
-    << (r.result.equilibrium ? 1 : 0) << "," << r.result.stop_reason << "," << s.p.size() << "," << s.cells.size()
-    << "," << csv_text(r.result.diag.message) << "\n";
-  return o.str();
-}
-
 }  // namespace
 
 RunFolderWriter::RunFolderWriter(const Scene& sc, std::string out_dir)
-    : sc_(sc), out_(std::move(out_dir)), sweep_(sweep_header()) {}
+    : sc_(sc), out_(std::move(out_dir)), sweep_(csv_header(sweep_columns())) {}
 
 void RunFolderWriter::resume_from(std::string sweep_csv, std::string series_csv) {
   sweep_ = std::move(sweep_csv);
@@ -258,23 +182,11 @@ void RunFolderWriter::state_begin(int, double x, bool resumed) {
   if (resumed)
     series_ << resumed_series_;
   else
-    series_ << kSeriesHeader;
+    series_ << csv_header(series_columns());
 }
 
 void RunFolderWriter::sample(const Simulation& sim, const SystemMetrics& m, const EquilibriumReport& eq, double dt) {
-  const State& s = sim.state();
-  const MeanShape ms = mean_shape(m);
-  double ci = 0, ca = 0;
-  int ni = 0;
-  for (const auto& c : m.cells) {
-    if (std::isfinite(c.consistency.mean_interior)) ci += c.consistency.mean_interior, ++ni;
-    ca += c.consistency.mean_all;
-  }
-  series_ << s.step << "," << s.time << "," << dt << "," << s.cells[0].x_over_x0 << "," << ms.A << "," << ms.P
-          << "," << ms.D << "," << ms.R << "," << ms.EL << "," << ms.C << "," << m.mean_pressure << ","
-          << m.mean_residual << "," << m.fluid_mass << "," << m.kinetic_energy << "," << m.v_rms << ","
-          << (ni ? ci / ni : NAN) << "," << ca / m.cells.size() << "," << eq.distance << "," << eq.pressure << ","
-          << eq.mass << "," << eq.area << "," << eq.speed << "," << eq.pressure_cell << "," << eq.area_cell << "\n";
+  write_csv_row(series_, series_columns(), series_row_data(sim.state(), m, eq, dt));
 }
 
 // One file a snapshot, written whole (temporary file, then rename), so an

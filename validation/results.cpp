@@ -4,11 +4,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iomanip>
 #include <nlohmann/json.hpp>
-#include "fccp.hpp"
 #include "io/run_folder.hpp"
-#include <sstream>
+#include "io/run_tables.hpp"
 #include <stdexcept>
 
 namespace drycell::validation {
@@ -33,35 +31,26 @@ const StateRow* CaseRun::at(double x) const {
 
 namespace {
 
-double num(const std::string& s) { return s.empty() ? NAN : std::strtod(s.c_str(), nullptr); }
+double num(const std::string& s) { return CsvTable::to_number(s); }
 
-// The fluid-order column exists in run folders made since 2026-12-16; an
-// older folder simply has none (the check then says NOT APPLICABLE).
-void read_nearest_ratio(const std::string& path, StateRow& row) {
-  io::CSVReader<1, io::trim_chars<' '>, io::no_quote_escape<','>> in(path);
-  in.read_header(io::ignore_extra_column | io::ignore_missing_column, "nearest_neighbour_ratio");
-  if (!in.has_column("nearest_neighbour_ratio")) return;
-  std::string v;
-  while (in.read_row(v)) row.cell_nearest_ratio.push_back(num(v));
-}
-
+// cells.csv through its column table (io/run_tables.hpp). The fluid-order
+// columns exist in run folders made since 2026-12-16; an older folder simply
+// has none (the check then says NOT APPLICABLE).
 void read_cells(const std::string& path, StateRow& row) {
   if (!std::filesystem::exists(path)) return;  // unstable states write no cells.csv
-  io::CSVReader<13, io::trim_chars<' '>, io::no_quote_escape<','>> in(path);
-  in.read_header(io::ignore_extra_column, "consistency_interior_mean", "A_m2", "P_m", "D_m", "R", "EL", "C",
-                 "A_over_A0", "P_over_P0", "D_over_D0", "R_over_R0", "EL_over_EL0", "C_over_C0");
-  std::string c, A, P, D, R, EL, C, An, Pn, Dn, Rn, ELn, Cn;
-  int n = 0;
-  while (in.read_row(c, A, P, D, R, EL, C, An, Pn, Dn, Rn, ELn, Cn)) {
-    row.cell_consistency.push_back(num(c));
-    row.cell_norm["A/A0"].push_back(num(An)), row.cell_norm["P/P0"].push_back(num(Pn));
-    row.cell_norm["D/D0"].push_back(num(Dn)), row.cell_norm["R/R0"].push_back(num(Rn));
-    row.cell_norm["EL/EL0"].push_back(num(ELn)), row.cell_norm["C/C0"].push_back(num(Cn));
-    row.mean_A_um2 += num(A) * 1e12, row.mean_P_um += num(P) * 1e6, row.mean_D_um += num(D) * 1e6;
-    row.mean_R += num(R), row.mean_EL += num(EL), row.mean_C += num(C);
-    ++n;
+  using C = CellCol;
+  const CsvTable t(path, cell_columns());
+  const size_t n = t.rows();
+  for (size_t k = 0; k < n; ++k) {
+    row.cell_consistency.push_back(t.number(k, C::consistency_interior_mean));
+    row.cell_norm["A/A0"].push_back(t.number(k, C::A_norm)), row.cell_norm["P/P0"].push_back(t.number(k, C::P_norm));
+    row.cell_norm["D/D0"].push_back(t.number(k, C::D_norm)), row.cell_norm["R/R0"].push_back(t.number(k, C::R_norm));
+    row.cell_norm["EL/EL0"].push_back(t.number(k, C::EL_norm)), row.cell_norm["C/C0"].push_back(t.number(k, C::C_norm));
+    row.mean_A_um2 += t.number(k, C::A) * 1e12, row.mean_P_um += t.number(k, C::P) * 1e6;
+    row.mean_D_um += t.number(k, C::D) * 1e6;
+    row.mean_R += t.number(k, C::R), row.mean_EL += t.number(k, C::EL), row.mean_C += t.number(k, C::C);
+    if (t.has(C::nearest_neighbour_ratio)) row.cell_nearest_ratio.push_back(t.number(k, C::nearest_neighbour_ratio));
   }
-  read_nearest_ratio(path, row);
   if (n) {
     row.mean_A_um2 /= n, row.mean_P_um /= n, row.mean_D_um /= n;
     row.mean_R /= n, row.mean_EL /= n, row.mean_C /= n;
@@ -96,32 +85,26 @@ void parse_case_name(CaseRun& run) {
 void read_results(CaseRun& run) {
   const std::string path = run.folder + "/sweep.csv";
   if (!std::filesystem::exists(path)) throw std::runtime_error(path + ": missing (the run did not finish)");
-  io::CSVReader<31, io::trim_chars<' '>, io::no_quote_escape<','>> in(path);
-  in.read_header(io::ignore_no_column, "x_over_x0_nominal", "x_over_x0_measured", "A_over_A0", "D_over_D0",
-                 "P_over_P0", "R_over_R0", "EL_over_EL0", "C_over_C0", "interior_A_over_A0", "interior_D_over_D0",
-                 "interior_P_over_P0", "interior_R_over_R0", "interior_EL_over_EL0", "interior_C_over_C0", "porosity",
-                 "porosity_over_porosity0", "pore_A_over_A0", "tissue_A_over_A0", "mass_balance_error",
-                 "mean_pressure_Pa", "pressure_residual", "consistency_interior", "consistency_all", "steps",
-                 "simulated_time_s", "wall_time_s", "equilibrium", "stop_reason", "particles", "cells", "diagnostic");
-  std::string f[31];
+  using C = SweepCol;
+  const CsvTable t(path, sweep_columns());  // io/run_tables.hpp: the writer's own table
   run.states.clear();
-  while (in.read_row(f[0], f[1], f[2], f[3], f[4], f[5], f[6], f[7], f[8], f[9], f[10], f[11], f[12], f[13], f[14],
-                     f[15], f[16], f[17], f[18], f[19], f[20], f[21], f[22], f[23], f[24], f[25], f[26], f[27], f[28],
-                     f[29], f[30])) {
+  for (size_t k = 0; k < t.rows(); ++k) {
+    auto v = [&](C c) { return t.number(k, c); };
     StateRow r;
-    r.x_nominal = num(f[0]);
-    r.x_measured = num(f[1]);
-    r.A = num(f[2]), r.D = num(f[3]), r.P = num(f[4]), r.R = num(f[5]), r.EL = num(f[6]), r.C = num(f[7]);
-    r.iA = num(f[8]), r.iD = num(f[9]), r.iP = num(f[10]), r.iR = num(f[11]), r.iEL = num(f[12]), r.iC = num(f[13]);
-    r.porosity = num(f[14]), r.porosity_norm = num(f[15]), r.pore_A_norm = num(f[16]), r.tissue_A_norm = num(f[17]);
-    r.mass_balance = num(f[18]), r.pressure = num(f[19]), r.residual = num(f[20]);
-    r.consistency = num(f[21]), r.consistency_all = num(f[22]);
-    r.steps = std::atol(f[23].c_str());
-    r.sim_time = num(f[24]), r.wall_time = num(f[25]);
-    r.equilibrium = f[26] == "1";
-    r.stop_reason = f[27];
-    r.particles = std::atol(f[28].c_str()), r.cells = std::atol(f[29].c_str());
-    r.diagnostic = f[30];
+    r.x_nominal = v(C::x_nominal);
+    r.x_measured = v(C::x_measured);
+    r.A = v(C::A), r.D = v(C::D), r.P = v(C::P), r.R = v(C::R), r.EL = v(C::EL), r.C = v(C::C);
+    r.iA = v(C::iA), r.iD = v(C::iD), r.iP = v(C::iP), r.iR = v(C::iR), r.iEL = v(C::iEL), r.iC = v(C::iC);
+    r.porosity = v(C::porosity), r.porosity_norm = v(C::porosity_norm), r.pore_A_norm = v(C::pore_A_norm);
+    r.tissue_A_norm = v(C::tissue_A_norm);
+    r.mass_balance = v(C::mass_balance), r.pressure = v(C::pressure), r.residual = v(C::residual);
+    r.consistency = v(C::consistency), r.consistency_all = v(C::consistency_all);
+    r.steps = std::atol(t.text(k, C::steps).c_str());
+    r.sim_time = v(C::sim_time), r.wall_time = v(C::wall_time);
+    r.equilibrium = t.text(k, C::equilibrium) == "1";
+    r.stop_reason = t.text(k, C::stop_reason);
+    r.particles = std::atol(t.text(k, C::particles).c_str()), r.cells = std::atol(t.text(k, C::cells).c_str());
+    r.diagnostic = t.text(k, C::diagnostic);
     const std::string dir = run.folder + "/" + state_folder_name(r.x_nominal);
     read_cells(dir + "/cells.csv", r);
     read_state_summary(dir + "/summary.json", r, run.reading);
