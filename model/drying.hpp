@@ -1,5 +1,5 @@
 #pragma once
-// The drying protocol (MODEL.md section 8): each dryness state X/X0 is a
+// The drying protocol (docs/model-decisions.md D10, D11): each dryness state X/X0 is a
 // quasi-static simulation run to equilibrium from the previous state.
 #include "state.hpp"
 

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "kernel.hpp"
+#include "omp_defs.hpp"
 
 namespace drycell {
 
@@ -156,7 +157,7 @@ SystemMetrics measure(const State& s, const Neighbours& nb, bool with_consistenc
   SystemMetrics out;
   const int nc = static_cast<int>(s.cells.size());
   out.cells.resize(nc);
-#pragma omp parallel for schedule(dynamic) if (nc > 1)
+#pragma omp parallel for schedule(dynamic) if (nc > kOmpCellsMeasure)
   for (int k = 0; k < nc; ++k) out.cells[k] = measure_cell(s, nb, k, with_consistency);
   double v2m = 0, m = 0;
   for (int i = 0; i < s.p.size(); ++i) {
@@ -192,7 +193,7 @@ SystemMetrics measure(const State& s, const Neighbours& nb, bool with_consistenc
 
 void update_cell_geometry(State& s) {
   const int nc = static_cast<int>(s.cells.size());
-#pragma omp parallel for schedule(static) if (nc > 4)
+#pragma omp parallel for schedule(static) if (nc > kOmpCells)
   for (int k = 0; k < nc; ++k) {
     Cell& c = s.cells[k];
     double A2 = 0, P = 0, lam = 0;

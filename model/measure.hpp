@@ -1,5 +1,5 @@
 #pragma once
-// Measurements of MODEL.md section 9: per-cell shape metrics from the closed
+// Measurements (the paper's metrics; docs/model-decisions.md D14, D20, D28): per-cell shape metrics from the closed
 // wall polygon, cell pressure and fluid mass, kinetic energy and the SPH
 // zeroth-order consistency error.
 #include <vector>

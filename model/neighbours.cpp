@@ -1,6 +1,7 @@
 #include "neighbours.hpp"
 
 #include "kernel.hpp"
+#include "omp_defs.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -26,7 +27,7 @@ bool Neighbours::needs_rebuild(const State& s) const {
   // into the same skin. Lists stay exact while the sum fits in the skin.
   double max2 = 0;
   const int n = s.p.size();
-#pragma omp parallel for schedule(static) reduction(max : max2) if (n > 2000)
+#pragma omp parallel for schedule(static) reduction(max : max2) if (n > kOmpParticles)
   for (int i = 0; i < n; ++i)
     max2 = std::max(max2, (s.p.x.col(i) - x_built_.col(i)).squaredNorm());
   double used = 2.0 * std::sqrt(max2);
@@ -132,7 +133,7 @@ void Neighbours::build(const State& s) {
       if (f >= 0 && r2 < cut2[f]) keep(f, j);
     });
   };
-#pragma omp parallel for schedule(static) if (n > 2000)
+#pragma omp parallel for schedule(static) if (n > kOmpParticles)
   for (int i = 0; i < n; ++i) {
     std::array<int, kFamilies> cnt{};
     partners(i, [&](int f, int) { ++cnt[f]; });
@@ -150,7 +151,7 @@ void Neighbours::build(const State& s) {
     }
     idx_[f].resize(off[n]);
   }
-#pragma omp parallel for schedule(static) if (n > 2000)
+#pragma omp parallel for schedule(static) if (n > kOmpParticles)
   for (int i = 0; i < n; ++i) {
     std::array<int, kFamilies> w{};
     for (int f = 0; f < kFamilies; ++f)
@@ -176,7 +177,7 @@ void Neighbours::update_sph_pairs(const State& s) {
   sph_F_.resize(idx.size());
   const double h = s.h, cut2 = 4.0 * h * h;
   const kernel::GradOverR grad(h);
-#pragma omp parallel for schedule(static) if (n > 2000)
+#pragma omp parallel for schedule(static) if (n > kOmpParticles)
   for (int i = 0; i < n; ++i) {
     int w = off[i];
     const double xi = s.p.x(0, i), yi = s.p.x(1, i);

@@ -4,6 +4,7 @@
 
 #include "measure.hpp"
 #include "registry.hpp"
+#include "omp_defs.hpp"
 
 namespace drycell {
 
@@ -33,7 +34,7 @@ const Effect* Simulation::effect(std::string_view name) const {
 void Simulation::compute_rates(double dt, const EffectTrace& trace) {
   auto& p = s_.p;
   const int n = p.size();
-#pragma omp parallel for schedule(static) if (n > 2000)
+#pragma omp parallel for schedule(static) if (n > kOmpParticles)
   for (int i = 0; i < n; ++i) {
     p.f.col(i).setZero();
     p.drho2d[i] = 0;
@@ -45,7 +46,7 @@ void Simulation::compute_rates(double dt, const EffectTrace& trace) {
   // SPH kernel values of this step are evaluated.
   auto settle = [&] {
     const int nc = static_cast<int>(s_.cells.size());
-#pragma omp parallel for schedule(static) if (n > 2000 && nc > 4)
+#pragma omp parallel for schedule(static) if (n > kOmpParticles && nc > kOmpCells)
     for (int k = 0; k < nc; ++k) {
       const Cell& c = s_.cells[k];
       const double Z = c.Z;  // divided, not multiplied by 1/Z: the same values as ever
@@ -75,12 +76,12 @@ void Simulation::step(double dt) {
   // the positions use. Lagged: the kick is fused into the drift below.
   const bool kicked = half_step_density_;
   if (kicked) {
-#pragma omp parallel for schedule(static) if (n > 4000)
+#pragma omp parallel for schedule(static) if (n > kOmpParticlesLight)
     for (int i = 0; i < n; ++i) p.v.col(i) += dt / p.mass[i] * p.f.col(i);
     for (const auto& e : effects_)
       if (e->velocity_rate()) e->apply(s_, nb_, dt);
   }
-#pragma omp parallel for schedule(static) if (n > 4000)
+#pragma omp parallel for schedule(static) if (n > kOmpParticlesLight)
   for (int i = 0; i < n; ++i) {
     if (!kicked) p.v.col(i) += dt / p.mass[i] * p.f.col(i);
     p.x.col(i) += dt * p.v.col(i);
@@ -93,7 +94,7 @@ void Simulation::step(double dt) {
   // the same whatever the threads.
   const int nc = static_cast<int>(s_.cells.size());
   cell_dm_.assign(nc, 0.0);
-#pragma omp parallel for schedule(static) if (n > 4000 && nc > 4)
+#pragma omp parallel for schedule(static) if (n > kOmpParticlesLight && nc > kOmpCells)
   for (int k = 0; k < nc; ++k) {
     const Cell& c = s_.cells[k];
     double d = 0;

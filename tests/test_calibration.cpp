@@ -23,8 +23,8 @@ StateResult run_fresh(Scene sc, double max_time) {
 TEST(LeakageTest, PaperStrengthLeaksCalibratedHolds) {
   Scene sc = load_scene(source_path("cases/single_cell/apple_fresh_coarse.toml"));
   ASSERT_DOUBLE_EQ(sc.material.lj_calibration, 100.0);
-  // Calibrated: 4e-5 s of inflation (MODEL.md 12 saw a quarter of the fluid
-  // outside within this time with the paper's values), nothing escapes.
+  // Calibrated: 4e-5 s of inflation (with the paper's values a quarter of the
+  // fluid was outside within this time: decision D4), nothing escapes.
   const StateResult held = run_fresh(sc, 4e-5);
   EXPECT_NE(held.stop_reason, "unstable") << held.diag.message;
   // The paper's values read in SI.

@@ -1,4 +1,4 @@
-// The quartic smoothing kernel (MODEL.md section 2, model/kernel.hpp):
+// The quartic smoothing kernel (Liu, Liu & Lam 2003, model/kernel.hpp):
 // normalisation, support, derivative, and its moments on the square lattice
 // the fluid is set up on.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Shape metrics of MODEL.md section 9 (model/measure.cpp) on polygons whose
+// Shape metrics (docs/model-decisions.md D28, model/measure.cpp) on polygons whose
 // answers are known, plus the point-in-polygon and distance helpers.
 #include <gtest/gtest.h>
 

@@ -13,6 +13,7 @@
 
 #include "../kernel.hpp"
 #include "effects.hpp"
+#include "../omp_defs.hpp"
 
 namespace drycell::effects {
 namespace {
@@ -35,7 +36,7 @@ class ArtificialStress final : public Effect {
     for (int i = 0; i < n; ++i)
       if (p.is_fluid(i) && p.pressure[i] < 0) R_[i] = kEpsilon * -p.pressure[i] / (p.rho[i] * p.rho[i]);
     const double inv_Wdp = 1.0 / kernel::W(std::sqrt(v), s.h);
-#pragma omp parallel for schedule(static) if (n > 2000)
+#pragma omp parallel for schedule(static) if (n > kOmpParticles)
     for (int i = 0; i < n; ++i) {
       const int m = nb.sph_count(i);
       if (m == 0) continue;

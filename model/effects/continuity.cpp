@@ -2,6 +2,7 @@
 // over fluid neighbours of the same cell with the neighbour's mass m_j
 // (the paper prints m_i; decision D2).
 #include "effects.hpp"
+#include "../omp_defs.hpp"
 
 namespace drycell::effects {
 namespace {
@@ -15,7 +16,7 @@ class Continuity final : public Effect {
   void apply(State& s, const Neighbours& nb, double) override {
     auto& p = s.p;
     const int n = p.size();
-#pragma omp parallel for schedule(static) if (n > 2000)
+#pragma omp parallel for schedule(static) if (n > kOmpParticles)
     for (int i = 0; i < n; ++i) {
       const int m = nb.sph_count(i);
       const int* J = nb.sph_j(i);

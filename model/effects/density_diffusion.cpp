@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "effects.hpp"
+#include "../omp_defs.hpp"
 
 namespace drycell::effects {
 namespace {
@@ -26,7 +27,7 @@ class DensityDiffusion final : public Effect {
     auto& p = s.p;
     const int n = p.size();
     const double k = 2.0 * kDelta * s.h * std::sqrt(7.0 * s.mat.K / s.mat.rho0);
-#pragma omp parallel for schedule(static) if (n > 2000)
+#pragma omp parallel for schedule(static) if (n > kOmpParticles)
     for (int i = 0; i < n; ++i) {
       const int m = nb.sph_count(i);
       const int* J = nb.sph_j(i);

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "effects.hpp"
+#include "../omp_defs.hpp"
 
 namespace drycell::effects {
 namespace {
@@ -18,7 +19,7 @@ class EquationOfState final : public Effect {
     // Over cells, each a contiguous run of fluid particles with one P_T: the
     // inner loop has no lookup or branch and vectorises (twice as fast as a
     // loop over every particle that tests its kind).
-#pragma omp parallel for schedule(static) if (nc > 4)
+#pragma omp parallel for schedule(static) if (nc > kOmpCells)
     for (int k = 0; k < nc; ++k) {
       const Cell& c = s.cells[k];
       const double PT = c.P_T;

@@ -10,6 +10,7 @@
 
 #include "../lennard_jones.hpp"
 #include "effects.hpp"
+#include "../omp_defs.hpp"
 
 namespace drycell::effects {
 
@@ -65,7 +66,7 @@ inline void lj_gather(State& s, const Neighbours& nb, std::initializer_list<Fami
   };
   int work = 0;
   for (const Family fam : fams) work += static_cast<int>(nb.owners(fam).size());
-  if (work <= 1000) {  // a single cell: no OpenMP constructs at all (their cost shows there)
+  if (work <= kOmpContactOwnersSerial) {  // a single cell: no OpenMP constructs at all (their cost shows there)
     for (const Family fam : fams)
       for (const int i : nb.owners(fam)) gather(fam, i);
     return;
@@ -101,7 +102,7 @@ inline double min_wall_mass(const State& s) {
 }
 
 // Contact stiffness limit: dt < sqrt(m / k) with k = |dF/dr| at r = 0.8 r0,
-// about where turgor holds the contacts (MODEL.md section 5).
+// about where turgor holds the contacts (docs/model-decisions.md D14a, D18).
 inline double lj_dt_limit(double f0, double r0, double m) {
   const double r = 0.8 * r0, d = 1e-4 * r0;
   auto F = [&](double rr) { return lj::f_over_r(rr * rr, f0, r0) * rr; };

@@ -1,4 +1,4 @@
-// Prescribed-moisture drying (reading (a) of MODEL.md section 8): the fluid
+// Prescribed-moisture drying (reading (a) of docs/model-decisions.md D10): the fluid
 // mass of every particle follows m = m_fresh X(t)/X0 while the dryness ramps,
 // at constant particle volume (so the density falls with the mass, as the
 // third term of eq. A.14). Osmosis is not listed in such scenes.

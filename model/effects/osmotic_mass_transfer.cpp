@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "effects.hpp"
+#include "../omp_defs.hpp"
 
 namespace drycell::effects {
 namespace {
@@ -19,7 +20,7 @@ class OsmoticMassTransfer final : public Effect {
   void apply(State& s, const Neighbours&, double) override {
     auto& p = s.p;
     const int nc = static_cast<int>(s.cells.size());
-#pragma omp parallel for schedule(static) if (nc > 4)
+#pragma omp parallel for schedule(static) if (nc > kOmpCells)
     for (int ci = 0; ci < nc; ++ci) {
       const Cell& c = s.cells[ci];
       const double k = cylinder_surface(c) * s.mat.L_p / c.fluid_count;

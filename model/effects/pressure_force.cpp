@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "effects.hpp"
+#include "../omp_defs.hpp"
 
 namespace drycell::effects {
 namespace {
@@ -18,10 +19,10 @@ class PressureForce final : public Effect {
     const int n = p.size();
     // P/rho^2 once per particle, not once per pair.
     p_over_rho2_.resize(n);
-#pragma omp parallel for schedule(static) if (n > 2000)
+#pragma omp parallel for schedule(static) if (n > kOmpParticles)
     for (int i = 0; i < n; ++i)
       p_over_rho2_[i] = p.is_fluid(i) ? p.pressure[i] / (p.rho[i] * p.rho[i]) : 0.0;
-#pragma omp parallel for schedule(static) if (n > 2000)
+#pragma omp parallel for schedule(static) if (n > kOmpParticles)
     for (int i = 0; i < n; ++i) {
       const int m = nb.sph_count(i);
       if (m == 0) continue;

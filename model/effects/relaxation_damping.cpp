@@ -4,6 +4,7 @@
 // removes the lightly damped collective modes that otherwise take most of the
 // run to die out (decision D13; test RelaxationDamping.SameEquilibrium).
 #include "effects.hpp"
+#include "../omp_defs.hpp"
 
 namespace drycell::effects {
 namespace {
@@ -14,7 +15,7 @@ class RelaxationDamping final : public Effect {
   void apply(State& s, const Neighbours&, double) override {
     const double k = 1.0 / s.c.relaxation_time;
     const int n = s.p.size();
-#pragma omp parallel for schedule(static) if (n > 4000)
+#pragma omp parallel for schedule(static) if (n > kOmpParticlesLight)
     for (int i = 0; i < n; ++i) s.p.f.col(i) -= k * s.p.mass[i] * s.p.v.col(i);
   }
   // Explicit drag is stable for dt < 2 tau; keep well inside.

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "effects.hpp"
+#include "../omp_defs.hpp"
 
 namespace drycell::effects {
 namespace {
@@ -19,9 +20,9 @@ class ViscousForce final : public Effect {
     const int n = p.size();
     // 1/rho once per particle, not once per pair.
     inv_rho_.resize(n);
-#pragma omp parallel for schedule(static) if (n > 2000)
+#pragma omp parallel for schedule(static) if (n > kOmpParticles)
     for (int i = 0; i < n; ++i) inv_rho_[i] = p.is_fluid(i) ? 1.0 / p.rho[i] : 0.0;
-#pragma omp parallel for schedule(static) if (n > 2000)
+#pragma omp parallel for schedule(static) if (n > kOmpParticles)
     for (int i = 0; i < n; ++i) {
       const int m = nb.sph_count(i);
       if (m == 0) continue;

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "effects.hpp"
+#include "../omp_defs.hpp"
 
 namespace drycell::effects {
 namespace {
@@ -27,7 +28,7 @@ class WallBending final : public Effect {
   void apply(State& s, const Neighbours&, double) override {
     const double kb = s.c.k_b;
     const int nc = static_cast<int>(s.cells.size());
-#pragma omp parallel for schedule(static) if (nc > 4)
+#pragma omp parallel for schedule(static) if (nc > kOmpCells)
     for (int ci = 0; ci < nc; ++ci) {
       const Cell& c = s.cells[ci];
       for (int q = 0; q < c.wall_count; ++q) {

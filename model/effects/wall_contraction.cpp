@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "effects.hpp"
+#include "../omp_defs.hpp"
 
 namespace drycell::effects {
 namespace {
@@ -21,7 +22,7 @@ class WallContraction final : public Effect {
     const int nc = static_cast<int>(s.cells.size());
     // Fresh tissue: nothing contracts, so no parallel region (and barrier).
     if (std::none_of(s.cells.begin(), s.cells.end(), [](const Cell& c) { return c.x_over_x0 < 1.0; })) return;
-#pragma omp parallel for schedule(static) if (nc > 4)
+#pragma omp parallel for schedule(static) if (nc > kOmpCells)
     for (int ci = 0; ci < nc; ++ci) {
       const Cell& c = s.cells[ci];
       if (c.x_over_x0 >= 1.0 || c.L_turgid.empty()) continue;

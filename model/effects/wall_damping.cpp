@@ -1,6 +1,7 @@
 // Wall damping (paper eq. A.4): a dashpot between ring neighbours,
 // F_k = -gamma (v_k - v_j) for j = k-1, k+1.
 #include "effects.hpp"
+#include "../omp_defs.hpp"
 
 namespace drycell::effects {
 namespace {
@@ -11,7 +12,7 @@ class WallDamping final : public Effect {
   void apply(State& s, const Neighbours&, double) override {
     const double g = s.c.gamma;
     const int nc = static_cast<int>(s.cells.size());
-#pragma omp parallel for schedule(static) if (nc > 4)
+#pragma omp parallel for schedule(static) if (nc > kOmpCells)
     for (int ci = 0; ci < nc; ++ci) {
       const Cell& c = s.cells[ci];
       for (int e = 0; e < c.wall_count; ++e) {

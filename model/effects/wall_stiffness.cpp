@@ -4,6 +4,7 @@
 
 #include "../neo_hookean.hpp"
 #include "effects.hpp"
+#include "../omp_defs.hpp"
 
 namespace drycell::effects {
 namespace {
@@ -14,7 +15,7 @@ class WallStiffness final : public Effect {
   void apply(State& s, const Neighbours&, double) override {
     const double k = s.c.wall_stiffness;
     const int nc = static_cast<int>(s.cells.size());
-#pragma omp parallel for schedule(static) if (nc > 4)
+#pragma omp parallel for schedule(static) if (nc > kOmpCells)
     for (int ci = 0; ci < nc; ++ci) {
       const Cell& c = s.cells[ci];
       for (int e = 0; e < c.wall_count; ++e) {
