@@ -39,16 +39,6 @@ std::string sweeps_csv(const std::vector<CaseRun>& runs) {
   return o.str();
 }
 
-std::string checks_csv(const std::vector<CheckResult>& cs) {
-  std::ostringstream o;
-  o << "id,group,check,subject,verdict,measured,expected,tolerance,required,reason\n";
-  for (const auto& c : cs)
-    o << c.id << "," << c.group << "," << clean(c.check) << "," << clean(c.subject) << "," << c.verdict << ","
-      << clean(c.measured) << "," << clean(c.expected) << "," << clean(c.tolerance) << "," << (c.required ? 1 : 0)
-      << "," << clean(c.reason) << "\n";
-  return o.str();
-}
-
 std::string runs_csv(const std::vector<CaseRun>& runs) {
   std::ostringstream o;
   o << std::setprecision(6);
@@ -190,6 +180,16 @@ std::string summary_md(const std::vector<CaseRun>& runs, const std::vector<Check
 }
 
 }  // namespace
+
+std::string checks_csv(const std::vector<CheckResult>& cs) {
+  std::ostringstream o;
+  o << "id,group,check,subject,verdict,measured,expected,tolerance,required,reason\n";
+  for (const auto& c : cs)
+    o << c.id << "," << c.group << "," << clean(c.check) << "," << clean(c.subject) << "," << c.verdict << ","
+      << clean(c.measured) << "," << clean(c.expected) << "," << clean(c.tolerance) << "," << (c.required ? 1 : 0)
+      << "," << clean(c.reason) << "\n";
+  return o.str();
+}
 
 void write_report_data(const std::vector<CaseRun>& runs, const std::vector<CheckResult>& checks,
                        const ReportOptions& opt) {

@@ -19,6 +19,9 @@ struct ReportOptions {
   std::string judged_reading = "turgor_controlled";
 };
 
+// data/checks.csv: one row per check, in run_checks order.
+std::string checks_csv(const std::vector<CheckResult>& cs);
+
 void write_report_data(const std::vector<CaseRun>& runs, const std::vector<CheckResult>& checks,
                        const ReportOptions& opt);
 // Returns gnuplot's exit status (0 when the figures were made).
