@@ -12,6 +12,7 @@
 
 #include "helpers.hpp"
 #include "validation/checks.hpp"
+#include "validation/checks/case_set.hpp"
 #include "validation/reference.hpp"
 #include "validation/report_data.hpp"
 
@@ -101,21 +102,32 @@ Reference with_curves(Reference ref) {
   return ref;
 }
 
-std::string produced() {
+// The metadata the runner takes from the case files (pores, layout, wall
+// particles a side, states), as the library's cases of these names have it.
+std::vector<CaseRun> with_metadata(std::vector<CaseRun> rs) {
+  for (auto& c : rs) {
+    c.removed_cells = c.variant == "porous05" ? 2 : (c.variant == "porous20" ? 8 : 0);
+    c.layout_cells = c.scene == "tissue" ? 40 : 1;
+    c.per_side = c.scene == "tissue" ? (c.resolution == "paper" ? 16 : 6) : 8;
+    for (const auto& s : c.states) c.planned_states.push_back(s.x_nominal);
+  }
+  return rs;
+}
+
+std::string produced(const std::vector<CaseRun>& runs) {
   const Reference ref = load_reference(source_path("reference_data"));
   CheckConfig turgor;
   turgor.required = {"consistency", "equilibrium", "containment", "mass_balance", "moisture"};
   CheckConfig prescribed = turgor;
   prescribed.judged_reading = "prescribed_moisture";
-  return checks_csv(run_checks(fixed_runs(), ref, turgor)) +
-         checks_csv(run_checks(fixed_runs(), with_curves(ref), prescribed));
+  return checks_csv(run_checks(runs, ref, turgor)) + checks_csv(run_checks(runs, with_curves(ref), prescribed));
 }
 
 }  // namespace
 
 TEST(ChecksCsv, FixedRunsGiveTheRecordedText) {
   const std::string path = source_path("tests/fixtures/checks_csv/expected.csv");
-  const std::string got = produced();
+  const std::string got = produced(fixed_runs());
   if (std::getenv("DRYCELL_REGENERATE_CHECKS_CSV")) {
     std::ofstream(path, std::ios::binary) << got;
     GTEST_SKIP() << "wrote " << path;
@@ -125,4 +137,31 @@ TEST(ChecksCsv, FixedRunsGiveTheRecordedText) {
   std::ostringstream want;
   want << f.rdbuf();
   EXPECT_EQ(got, want.str());
+}
+
+// The same runs carrying the case files' metadata select the same cases:
+// the units read metadata, the names only where a hand-built run has none.
+TEST(ChecksCsv, CaseMetadataGivesTheSameText) {
+  std::ifstream f(source_path("tests/fixtures/checks_csv/expected.csv"), std::ios::binary);
+  std::ostringstream want;
+  want << f.rdbuf();
+  ASSERT_FALSE(want.str().empty());
+  EXPECT_EQ(produced(with_metadata(fixed_runs())), want.str());
+}
+
+// Metadata wins over the name: a tissue with removed cells is porous
+// whatever it is called, one without is dense, and a smaller layout is no
+// part of the porosity series.
+TEST(ChecksCsv, CasesAreChosenByMetadata) {
+  auto runs = with_metadata(fixed_runs());
+  runs[1].variant = "holey";    // apple porous05: 2 cells removed
+  runs[2].removed_cells = 0;    // apple "porous20" without pores
+  CaseRun mini = runs[1];
+  mini.name = "apple_mini_quick", mini.layout_cells = 13;
+  runs.push_back(mini);
+  const auto porous = select(runs, {"apple", "tissue", Porosity::Porous, true});
+  ASSERT_EQ(porous.size(), 1u);
+  EXPECT_EQ(porous[0]->variant, "holey");
+  EXPECT_EQ(select(runs, {"apple", "tissue", Porosity::Porous}).size(), 2u);  // the mini tissue outside the series
+  EXPECT_EQ(select(runs, {"apple", "tissue", Porosity::Dense, true}).size(), 4u);
 }

@@ -1,4 +1,6 @@
-add_library(drycell_validation STATIC results.cpp reference.cpp checks.cpp runner.cpp report_data.cpp readings.cpp)
+add_library(drycell_validation STATIC results.cpp reference.cpp checks.cpp runner.cpp report_data.cpp readings.cpp
+  checks/verdict.cpp checks/case_set.cpp checks/measures.cpp checks/units.cpp checks/health.cpp checks/literature.cpp
+  checks/claims.cpp)
 target_include_directories(drycell_validation PUBLIC ${CMAKE_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(drycell_validation PUBLIC drycell_io Threads::Threads PRIVATE nlohmann_json::nlohmann_json)

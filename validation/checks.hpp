@@ -2,20 +2,26 @@
 // The validation checks. Each result is PASS, FAIL, INCONCLUSIVE (a claim
 // decided by less than the runs' own noise) or NOT APPLICABLE with
 // the measured number, what it was compared with, the tolerance and why.
+// Each check group or claim is one unit in validation/checks/ (README there).
 #include <cmath>
 #include <functional>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "checks/verdict.hpp"
 #include "reference.hpp"
 #include "results.hpp"
 
 namespace drycell::validation {
 
 struct CheckResult {
-  std::string id, group, check, subject, verdict, measured, expected, tolerance, reason;
+  std::string id, group, check, subject;
+  Verdict verdict;
+  std::string measured, expected, tolerance, reason;  // as written in checks.csv
   bool required = false;
+  std::string case_name;  // the case a per-case check judges (empty for literature and claims)
+  double value = NAN;     // the number the verdict rests on, where there is one
 };
 
 struct CheckConfig {
@@ -47,10 +53,10 @@ Margin noise_margin(double scatter_a, double scatter_b, double resolution);
 // PASS when excess (the claimed difference, positive when the claim holds)
 // is beyond the margin, FAIL when it is beyond it the other way, else
 // INCONCLUSIVE; NOT APPLICABLE for NaN.
-std::string judge(double excess, const Margin& m);
+Verdict judge(double excess, const Margin& m);
 // The verdict of several sub-comparisons: any FAIL fails, then any
 // INCONCLUSIVE, then any NOT APPLICABLE, else PASS.
-std::string combine(const std::vector<std::string>& verdicts);
+Verdict combine(const std::vector<Verdict>& verdicts);
 
 // A metric at moisture x on the case's measured-X/X0 curve (equilibrium
 // states): interpolated between the two states around x, or extrapolated

@@ -112,7 +112,7 @@ int main(int argc, char** argv) {
     if (!no_figures) fig = make_figures(rep);
     int req_fail = 0, fails = 0;
     for (const auto& c : checks)
-      if (c.verdict == "FAIL") ++fails, req_fail += c.required ? 1 : 0;
+      if (c.verdict == Verdict::Fail) ++fails, req_fail += c.required ? 1 : 0;
     std::printf("validate: %zu checks, %d FAIL (%d required); report in %s (%.0f s)\n", checks.size(), fails, req_fail,
                 rep.out_dir.c_str(),
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());

@@ -131,9 +131,9 @@ std::string summary_md(const std::vector<CaseRun>& runs, const std::vector<Check
   std::ostringstream o;
   int pass = 0, fail = 0, inc = 0, na = 0, req_fail = 0;
   for (const auto& c : cs) {
-    if (c.verdict == "PASS") ++pass;
-    else if (c.verdict == "FAIL") ++fail, req_fail += c.required ? 1 : 0;
-    else if (c.verdict == "INCONCLUSIVE") ++inc;
+    if (c.verdict == Verdict::Pass) ++pass;
+    else if (c.verdict == Verdict::Fail) ++fail, req_fail += c.required ? 1 : 0;
+    else if (c.verdict == Verdict::Inconclusive) ++inc;
     else ++na;
   }
   std::time_t now = std::time(nullptr);

@@ -32,6 +32,12 @@ struct CaseRun {
   std::string name, case_file, folder;
   std::string material, scene, variant, resolution;
   std::string reading = "turgor_controlled";  // drying reading of the case (the loader's default; summary.json says)
+  // What the checks select by (validation/checks/case_set.hpp), filled by the
+  // runner from the case file; unset in a run built by hand (tests).
+  int removed_cells = -1;               // cells removed for pores: 0 for a dense tissue or a single cell
+  int layout_cells = -1;                // cells of the tissue's layout before removal
+  int per_side = 0;                     // wall particles a side: the resolution
+  std::vector<double> planned_states;   // nominal X/X0 the case lists, down to the profile's lowest state
   int expected_states = 0;
   bool reused = false;
   int exit_code = 0;

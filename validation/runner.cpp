@@ -56,8 +56,14 @@ void run_cases(std::vector<CaseRun>& runs, const RunnerOptions& opt) {
     r.name = sc.name;
     r.material = sc.material.name;
     r.scene = sc.scene_kind;
-    r.expected_states = static_cast<int>(
-        std::count_if(sc.states.begin(), sc.states.end(), [&](double x) { return x >= opt.lowest_state - 1e-9; }));
+    r.planned_states.clear();
+    for (double x : sc.states)
+      if (x >= opt.lowest_state - 1e-9) r.planned_states.push_back(x);
+    r.expected_states = static_cast<int>(r.planned_states.size());
+    r.removed_cells = static_cast<int>(sc.layout.removed.size());
+    r.layout_cells = 0;
+    for (int n : sc.layout.row_counts) r.layout_cells += n;
+    r.per_side = sc.layout.per_side;
     parse_case_name(r);
     r.folder = opt.runs_dir + "/" + sc.name;
     keys[k] = run_key(opt.root + "/" + r.case_file, sc.material_file, opt);

@@ -1,0 +1,158 @@
+// The paper's claims about its model (reference_data/paper_claims.csv), one
+// unit each. A claim compares means at the lowest state every case compared
+// reached; the difference must exceed the noise margin (noise_margin: cell or
+// pore scatter, or the same comparison at another resolution), or the verdict
+// is INCONCLUSIVE. X/X0 is nominal here and held by the cells under
+// prescribed moisture (the moisture check says whether it is).
+#include <algorithm>
+#include <cmath>
+
+#include "case_set.hpp"
+#include "measures.hpp"
+
+namespace drycell::validation::units {
+using namespace measures;
+
+namespace {
+const Metric& area() { return metrics().at("A/A0"); }
+double pore(const StateRow& r) { return r.pore_A_norm; }
+double por(const StateRow& r) { return r.porosity_norm; }
+}  // namespace
+
+// Claim 1: every porous tissue keeps more area than the dense one.
+void claim_porous_keeps_area(const CheckInput& in, const Item& it, Recorder& rec) {
+  const Series s = series_of(in.judged, it.material);
+  std::vector<Verdict> v;
+  std::string m;
+  if (s.dried() && !s.dense.empty())
+    for (const auto* c : s.porous) {
+      const Comparison cmp = exceeds(in.judged, c, s.dense[0], s.x, area(), "A/A0");
+      v.push_back(cmp.verdict);
+      m += (m.empty() ? "" : "; ") + cmp.text;
+    }
+  rec.add("claim", claim_text(in.ref, 1), it.material + " tissues " + s.at(), combine(v), m.empty() ? "-" : m,
+          "every porous A/A0 > dense", kMarginText, "paper conclusion 1");
+}
+
+// Claim 2: every pore shrinks (pore A/A0 below 1 beyond its scatter).
+void claim_pores_shrink(const CheckInput& in, const Item& it, Recorder& rec) {
+  const Series s = series_of(in.judged, it.material);
+  std::vector<Verdict> v;
+  std::string m;
+  if (s.dried())
+    for (const auto* c : s.porous) {
+      const double val = value_at(c, s.x, pore);
+      const Margin mg = noise_margin(scatter_of(c, s.x, "pore A/A0"), 0, resolution_spread(in.judged, c, s.x, pore));
+      v.push_back(judge(1.0 - val, mg));
+      m += (m.empty() ? "" : "; ") + c->variant + " " + fmt(val, 4) + " (margin " + fmt(mg.value, 2) + ")";
+    }
+  rec.add("claim", claim_text(in.ref, 2), it.material + " porous tissues " + s.at(), combine(v), m.empty() ? "-" : m,
+          "pore A/A0 < 1", kMarginText, "paper conclusion 2");
+}
+
+// Claim 3: pores of the most porous tissue shrink less than those of the least.
+void claim_pores_of_porous_shrink_less(const CheckInput& in, const Item& it, Recorder& rec) {
+  const Series s = series_of(in.judged, it.material);
+  const bool app = s.dried() && s.lo && s.hi && s.lo != s.hi;
+  const Comparison cmp =
+      app ? exceeds(in.judged, s.hi, s.lo, s.x, pore, "pore A/A0") : Comparison{Verdict::NotApplicable, "-", 0};
+  rec.add("claim", claim_text(in.ref, 3), it.material + " " + s.at(), cmp.verdict, cmp.text,
+          "pore A/A0 higher at higher porosity", kMarginText, "paper conclusion 3");
+}
+
+// Claim 5: porosity falls, fastest in the least porous tissue. Porosity is
+// one number a tissue; its scatter is taken as the pore-area scatter
+// relative to the mean pore area.
+void claim_porosity_falls(const CheckInput& in, const Item& it, Recorder& rec) {
+  const Series s = series_of(in.judged, it.material);
+  const double x = s.x;
+  std::vector<Verdict> v;
+  std::string m;
+  auto por_scatter = [&](const CaseRun* c) {
+    const double mean = value_at(c, x, pore);
+    return value_at(c, x, por) * scatter_of(c, x, "pore A/A0") / mean;
+  };
+  if (s.dried() && s.lo && s.hi && s.lo != s.hi) {
+    for (const auto* c : s.porous) {
+      const Margin mg = noise_margin(por_scatter(c), 0, resolution_spread(in.judged, c, x, por));
+      v.push_back(judge(1.0 - value_at(c, x, por), mg));
+      m += (m.empty() ? "" : "; ") + c->variant + " " + fmt(value_at(c, x, por), 4);
+    }
+    const Margin mg = noise_margin(por_scatter(s.lo), por_scatter(s.hi),
+                                   std::max(resolution_spread(in.judged, s.lo, x, por),
+                                            resolution_spread(in.judged, s.hi, x, por)));
+    const double d = value_at(s.hi, x, por) - value_at(s.lo, x, por);
+    v.push_back(judge(d, mg));
+    m += "; " + s.hi->variant + " - " + s.lo->variant + " " + fmt(d, 2) + " (margin " + fmt(mg.value, 2) + ")";
+  }
+  rec.add("claim", claim_text(in.ref, 5), it.material + " " + s.at(), combine(v), m.empty() ? "-" : m,
+          "porosity/porosity0 < 1, lowest for the least porous", kMarginText, "paper conclusion 5");
+}
+
+// Claim 7: the perimeter hardly depends on porosity (spread below 2 points).
+void claim_perimeter_independent(const CheckInput& in, const Item& it, Recorder& rec) {
+  const Series s = series_of(in.judged, it.material);
+  const Metric& P = metrics().at("P/P0");
+  double pmin = 1e9, pmax = -1e9, worst_scatter = 0;
+  for (const auto* c : s.both) {
+    const double v = value_at(c, s.x, P);
+    if (std::isfinite(v)) pmin = std::min(pmin, v), pmax = std::max(pmax, v);
+    const double sc = scatter_of(c, s.x, "P/P0");
+    if (std::isfinite(sc)) worst_scatter = std::max(worst_scatter, sc);
+  }
+  const bool app = s.both.size() >= 2 && s.dried() && pmax >= pmin;
+  const Margin mg = noise_margin(worst_scatter, worst_scatter, 0);
+  const double spread = pmax - pmin;
+  rec.add("claim", claim_text(in.ref, 7), it.material + " tissues " + s.at(),
+          app ? judge(in.cfg.perimeter_spread - spread, mg) : Verdict::NotApplicable,
+          app ? "P/P0 spread " + fmt(spread) + " (" + fmt(pmin) + " to " + fmt(pmax) + "; margin " + fmt(mg.value, 2) + ")"
+              : "-",
+          "spread across porosities below " + fmt(in.cfg.perimeter_spread), kMarginText,
+          "'hardly affected': 2 points, small against the ~15 % perimeter drop expected at X/X0=0.3",
+          app ? spread : NAN);
+}
+
+// Claim 4: grape shrinks more than apple, case design by case design.
+void claim_grape_shrinks_more(const CheckInput& in, const Item&, Recorder& rec) {
+  std::vector<Verdict> v;
+  std::string m;
+  for (const auto& g : in.judged) {
+    if (g.material != "grape") continue;
+    for (const auto& a : in.judged) {
+      if (a.material != "apple" || !same_design(a, g) || !same_resolution(a, g)) continue;
+      const double x = lowest_common({&a, &g});
+      if (!(x > 0 && x < 1)) continue;
+      const Comparison cmp = exceeds(in.judged, &a, &g, x, area(), "A/A0");
+      v.push_back(cmp.verdict);
+      m += (m.empty() ? "" : "; ") + g.scene.substr(0, 6) + " " + g.variant + " @" + fmt(x) + ": apple " +
+           fmt(value_at(&a, x, area()), 4) + " grape " + fmt(value_at(&g, x, area()), 4) + " (" + cmp.verdict.text() + ")";
+    }
+  }
+  rec.add("claim", claim_text(in.ref, 4), "grape vs apple, same case, lowest common state", combine(v),
+          m.empty() ? "-" : m, "grape A/A0 < apple A/A0", kMarginText, "paper conclusion 4 (higher a/b in grape)");
+}
+
+// Claim 6: apple dense tissue directions, each change against its cell scatter.
+void claim_apple_directions(const CheckInput& in, const Item&, Recorder& rec) {
+  const auto dense = select(in.judged, {"apple", "tissue", Porosity::Dense, true});
+  std::vector<Verdict> v;
+  std::string m;
+  const std::vector<std::pair<std::string, double>> want = {{"A/A0", -1}, {"D/D0", -1}, {"P/P0", -1},
+                                                            {"R/R0", -1}, {"C/C0", -1}, {"EL/EL0", +1}};
+  if (!dense.empty())
+    for (const auto& [q, sign] : want) {
+      const double ch = change_over(*dense[0], metrics().at(q), 0, false);
+      const StateRow* last = nullptr;
+      for (const auto& s : dense[0]->states)
+        if (s.equilibrium) last = &s;
+      const double sc = last ? scatter_of(dense[0], last->x_nominal, q) : NAN;
+      const Verdict vq = judge(sign * ch, noise_margin(sc, 0, 0));
+      v.push_back(vq);
+      m += (m.empty() ? "" : "; ") + q + " " + fmt(ch, 2) + " (" + vq.text() + ")";
+    }
+  rec.add("claim", claim_text(in.ref, 6), "apple dense tissue", combine(v), m.empty() ? "-" : m,
+          "A D P R C decrease, EL increases", "change beyond 2 x standard error over cells at the last state",
+          "paper section 4.1");
+}
+
+}  // namespace drycell::validation::units

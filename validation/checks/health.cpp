@@ -1,0 +1,108 @@
+// The numerical health of each case: one unit per group, each judging the
+// case it is given (Scope::Case).
+#include <algorithm>
+#include <cmath>
+
+#include "measures.hpp"
+
+namespace drycell::validation::units {
+using measures::fmt;
+
+void consistency(const CheckInput& in, const Item& it, Recorder& rec) {
+  const CaseRun& c = *it.run;
+  double worst = 0;
+  std::string where = "-";
+  int n = 0;
+  for (const auto& s : c.states)
+    for (size_t k = 0; k < s.cell_consistency.size(); ++k)
+      if (std::isfinite(s.cell_consistency[k])) {
+        ++n;
+        if (std::abs(s.cell_consistency[k]) > std::abs(worst)) {
+          worst = s.cell_consistency[k];
+          where = "X/X0=" + fmt(s.x_nominal) + " cell " + std::to_string(k);
+        }
+      }
+  rec.add("consistency", "SPH zeroth-order consistency error per cell and state", c.name,
+          pass_fail(n > 0, std::abs(worst) <= in.cfg.consistency_tol), "worst " + fmt(worst) + " (" + where + ")", "0",
+          "+-" + fmt(in.cfg.consistency_tol),
+          "paper keeps it within +-3 %; measure: mean over fluid particles with full kernel support of sum V W - 1",
+          worst);
+}
+
+// The consistency sum can look right while the fluid is in pairs (a
+// diffusion bias cancelling the pairs' excess: docs/consistency.md), so the
+// fluid's order is judged on its own.
+void fluid_order(const CheckInput& in, const Item& it, Recorder& rec) {
+  const CaseRun& c = *it.run;
+  double worst = INFINITY;
+  std::string where = "-";
+  for (const auto& s : c.states)
+    for (size_t k = 0; k < s.cell_nearest_ratio.size(); ++k)
+      if (s.cell_nearest_ratio[k] < worst)
+        worst = s.cell_nearest_ratio[k], where = "X/X0=" + fmt(s.x_nominal) + " cell " + std::to_string(k);
+  rec.add("fluid_order", "fluid not clumped: nearest-neighbour distance over spacing, per cell and state", c.name,
+          pass_fail(std::isfinite(worst), worst >= in.cfg.nearest_ratio_min), "lowest " + fmt(worst) + " (" + where + ")",
+          ">= " + fmt(in.cfg.nearest_ratio_min), "cell mean",
+          "a regular fluid gives 0.8-0.9 and random points 0.5; pairs of particles count W(0) twice in every SPH sum",
+          worst);
+}
+
+void equilibrium(const CheckInput&, const Item& it, Recorder& rec) {
+  const CaseRun& c = *it.run;
+  std::string failed;
+  for (const auto& s : c.states)
+    if (!s.equilibrium) failed += (failed.empty() ? "" : "; ") + ("X/X0=" + fmt(s.x_nominal) + " " + s.stop_reason);
+  const int missing = c.expected_states - static_cast<int>(c.states.size());
+  if (missing > 0) failed += (failed.empty() ? "" : "; ") + std::to_string(missing) + " state(s) not run";
+  rec.add("equilibrium", "turgor equilibrium reached at every state", c.name, pass_fail(true, failed.empty()),
+          failed.empty() ? std::to_string(c.states.size()) + "/" + std::to_string(c.expected_states) + " states" : failed,
+          "all states", "criteria D12", "each state is quasi-static: metrics are only meaningful at equilibrium");
+}
+
+void containment(const CheckInput&, const Item& it, Recorder& rec) {
+  const CaseRun& c = *it.run;
+  std::string unstable;
+  for (const auto& s : c.states)
+    if (s.stop_reason == "unstable") unstable = "X/X0=" + fmt(s.x_nominal) + ": " + s.diagnostic;
+  rec.add("containment", "no fluid crossed a wall; no cells interpenetrated; no NaN", c.name,
+          pass_fail(true, unstable.empty()), unstable.empty() ? "no guard fired" : unstable, "none",
+          "checked every check_interval steps",
+          "the stability guard tests every fluid particle against its wall polygon and every wall particle against the other cells");
+}
+
+void mass_balance(const CheckInput& in, const Item& it, Recorder& rec) {
+  const CaseRun& c = *it.run;
+  double mb = 0;
+  for (const auto& s : c.states) mb = std::max(mb, std::abs(s.mass_balance));
+  rec.add("mass_balance", "fluid mass = start + integrated transfer", c.name,
+          pass_fail(!c.states.empty(), mb <= in.cfg.mass_balance_tol), "max abs error " + fmt(mb), "0",
+          fmt(in.cfg.mass_balance_tol),
+          "the integrator adds exactly what it integrates: anything above round-off is lost or created mass", mb);
+}
+
+// The moisture the dried cells hold. Under prescribed moisture (the paper's
+// protocol) it must be the nominal X/X0: every other verdict is read against
+// it. Under the turgor-controlled reading it follows from the mechanics; the
+// same comparison is a finding there (own group).
+void moisture(const CheckInput& in, const Item& it, Recorder& rec) {
+  const CaseRun& c = *it.run;
+  double wm = 0;
+  std::string at = "-";
+  bool any = false;
+  for (const auto& s : c.states) {
+    if (s.x_nominal >= 1.0 || !s.equilibrium) continue;
+    any = true;
+    const double d = s.x_measured - s.x_nominal;
+    if (std::abs(d) > std::abs(wm) || !std::isfinite(d))
+      wm = d, at = "X/X0=" + fmt(s.x_nominal) + " measured " + fmt(s.x_measured, 4);
+  }
+  const bool prescribed = c.reading != "turgor_controlled";
+  rec.add(prescribed ? "moisture" : "moisture_turgor", "measured X/X0 (fluid mass / fresh fluid mass) equals the nominal state",
+          c.name, pass_fail(any, std::abs(wm) <= in.cfg.moisture_tol), "worst " + fmt(wm) + " (" + at + ")", "nominal",
+          "+-" + fmt(in.cfg.moisture_tol),
+          prescribed ? "the paper's moisture-content approach: a dried state holds the water of its X/X0"
+                     : "turgor-controlled reading: the cell keeps the water the mechanics allows (a finding, not required)",
+          wm);
+}
+
+}  // namespace drycell::validation::units

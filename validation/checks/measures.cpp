@@ -1,0 +1,125 @@
+#include "measures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "case_set.hpp"
+
+namespace drycell::validation::measures {
+
+std::string fmt(double v, int prec) {
+  if (!std::isfinite(v)) return "nan";
+  std::ostringstream o;
+  o.precision(prec);
+  o << v;
+  return o.str();
+}
+
+const std::map<std::string, Metric>& metrics() {
+  static const std::map<std::string, Metric> m = {
+      {"A/A0", [](const StateRow& r) { return r.A; }},   {"D/D0", [](const StateRow& r) { return r.D; }},
+      {"P/P0", [](const StateRow& r) { return r.P; }},   {"R/R0", [](const StateRow& r) { return r.R; }},
+      {"EL/EL0", [](const StateRow& r) { return r.EL; }}, {"C/C0", [](const StateRow& r) { return r.C; }},
+      {"total porosity", [](const StateRow& r) { return r.porosity_norm; }},
+      {"porosity/porosity0", [](const StateRow& r) { return r.porosity_norm; }},
+  };
+  return m;
+}
+
+double lowest_common(const std::vector<const CaseRun*>& cs) {
+  double best = -1;
+  if (cs.empty()) return best;
+  for (const auto& s : cs.front()->states) {
+    bool all = s.equilibrium;
+    for (const auto* c : cs) {
+      const StateRow* r = c->at(s.x_nominal);
+      all = all && r && r->equilibrium;
+    }
+    if (all) best = best < 0 ? s.x_nominal : std::min(best, s.x_nominal);
+  }
+  return best;
+}
+
+double change_over(const CaseRun& c, const Metric& m, double x_min, bool final_stage) {
+  std::vector<const StateRow*> rows;
+  for (const auto& s : c.states)
+    if (s.equilibrium && s.x_nominal >= x_min - 1e-9) rows.push_back(&s);
+  if (rows.size() < 2) return NAN;
+  if (final_stage) return m(*rows.back()) - m(*rows[rows.size() - 2]);
+  return m(*rows.back()) - m(*rows.front());
+}
+
+double standard_error(const std::vector<double>& v) {
+  double s = 0, s2 = 0;
+  int n = 0;
+  for (double x : v)
+    if (std::isfinite(x)) s += x, s2 += x * x, ++n;
+  if (n < 2) return NAN;
+  const double mean = s / n, var = std::max(0.0, (s2 - n * mean * mean) / (n - 1));
+  return std::sqrt(var / n);
+}
+
+// 0 where there is one sample only (a single cell): then only the
+// resolution term can give a margin.
+double scatter_of(const CaseRun* c, double x, const std::string& metric) {
+  const StateRow* r = c->at(x);
+  if (!r) return NAN;
+  if (metric == "pore A/A0") return standard_error(r->pore_A_norm_each);
+  const auto it = r->cell_norm.find(metric);
+  return it == r->cell_norm.end() ? NAN : standard_error(it->second);
+}
+
+double resolution_spread(const std::vector<CaseRun>& runs, const CaseRun* c, double x, const Metric& m) {
+  const StateRow* r = c->at(x);
+  if (!r || !r->equilibrium) return 0;
+  double spread = 0;
+  for (const auto& o : runs)
+    if (&o != c && o.material == c->material && same_design(o, *c) && !same_resolution(o, *c))
+      if (const StateRow* q = o.at(x); q && q->equilibrium) spread = std::max(spread, std::abs(m(*q) - m(*r)));
+  return spread;
+}
+
+double value_at(const CaseRun* c, double x, const Metric& m) {
+  const StateRow* r = c->at(x);
+  return r && r->equilibrium ? m(*r) : NAN;
+}
+
+std::string claim_text(const Reference& ref, int id) {
+  for (const auto& [k, t] : ref.claims)
+    if (k == id) return t;
+  return std::string("claim ") + std::to_string(id);
+}
+
+const char* const kMarginText =
+    "difference beyond 2 x combined standard error over cells (pores), or beyond the "
+    "same difference's change with resolution; else INCONCLUSIVE";
+
+Comparison exceeds(const std::vector<CaseRun>& runs, const CaseRun* a, const CaseRun* b, double x, const Metric& m,
+                   const std::string& name) {
+  Comparison cmp;
+  const double va = value_at(a, x, m), vb = value_at(b, x, m);
+  const double res = std::max(resolution_spread(runs, a, x, m), resolution_spread(runs, b, x, m));
+  const Margin mg = noise_margin(scatter_of(a, x, name), scatter_of(b, x, name), res);
+  cmp.verdict = judge(va - vb, mg);
+  cmp.margin = mg.value;
+  cmp.text = a->variant + " " + fmt(va, 4) + " vs " + b->variant + " " + fmt(vb, 4) + " (margin " + fmt(mg.value, 2) +
+             ": " + cmp.verdict.text() + ")";
+  return cmp;
+}
+
+Series series_of(const std::vector<CaseRun>& runs, const std::string& material) {
+  Series s;
+  s.dense = select(runs, {material, "tissue", Porosity::Dense, true});
+  s.porous = select(runs, {material, "tissue", Porosity::Porous, true});
+  s.both = s.dense;
+  s.both.insert(s.both.end(), s.porous.begin(), s.porous.end());
+  s.x = lowest_common(s.both);
+  for (const auto* c : s.porous) {
+    if (!s.lo || porosity_rank(*c) < porosity_rank(*s.lo)) s.lo = c;
+    if (!s.hi || porosity_rank(*c) > porosity_rank(*s.hi)) s.hi = c;
+  }
+  return s;
+}
+
+}  // namespace drycell::validation::measures

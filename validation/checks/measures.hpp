@@ -1,0 +1,59 @@
+#pragma once
+// What the check units share: number formatting as checks.csv writes it, the
+// metrics by name, and the claims' noise margins on a set of cases.
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "unit.hpp"
+
+namespace drycell::validation::measures {
+
+std::string fmt(double v, int prec = 3);
+
+using Metric = std::function<double(const StateRow&)>;
+// Normalised metrics by their literature name ("A/A0", ..., "total porosity").
+const std::map<std::string, Metric>& metrics();
+
+// Lowest nominal state every listed case reached in equilibrium (-1: none).
+double lowest_common(const std::vector<const CaseRun*>& cs);
+// Change of a metric over drying: value at the lowest equilibrium state at or
+// above x_min minus at X = 1 (final_stage: minus the state before it).
+double change_over(const CaseRun& c, const Metric& m, double x_min, bool final_stage);
+// Standard error of the mean over the finite entries (NaN below two).
+double standard_error(const std::vector<double>& v);
+// The scatter behind a tissue mean at state x: per cell for the cell
+// metrics, per pore for "pore A/A0".
+double scatter_of(const CaseRun* c, double x, const std::string& metric);
+// How far the metric at state x moves between this case and the same design
+// at another resolution among `runs`: noise a claim must exceed.
+double resolution_spread(const std::vector<CaseRun>& runs, const CaseRun* c, double x, const Metric& m);
+// The metric at nominal state x if the case reached it in equilibrium, else NaN.
+double value_at(const CaseRun* c, double x, const Metric& m);
+
+// The claim's text from reference_data/paper_claims.csv.
+std::string claim_text(const Reference& ref, int id);
+extern const char* const kMarginText;
+
+// "a exceeds b" in one metric beyond the noise margin, as verdict and text.
+struct Comparison {
+  Verdict verdict;
+  std::string text;
+  double margin = 0;
+};
+Comparison exceeds(const std::vector<CaseRun>& runs, const CaseRun* a, const CaseRun* b, double x, const Metric& m,
+                   const std::string& name);
+
+// A material's porosity series among the judged cases, compared at the
+// lowest state all of them reached.
+struct Series {
+  std::vector<const CaseRun*> dense, porous, both;
+  const CaseRun *lo = nullptr, *hi = nullptr;  // least and most porous
+  double x = -1;
+  bool dried() const { return x > 0 && x < 1; }
+  std::string at() const { return "at X/X0=" + fmt(x); }
+};
+Series series_of(const std::vector<CaseRun>& runs, const std::string& material);
+
+}  // namespace drycell::validation::measures
