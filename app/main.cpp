@@ -112,7 +112,9 @@ int main(int argc, char** argv) {
   probe->add_option("--csv", popt.csv, "output file (default FROM/probe.csv)");
   probe->add_option("--threads", threads, "OpenMP threads (default: all cores)");
   probe->add_flag("--allow-large", lopt.allow_large, large_help);
-  app.add_subcommand("effects", "list the effects a case file can name");
+  bool markdown = false;
+  auto* effects = app.add_subcommand("effects", "list the effects a case file can name");
+  effects->add_flag("--markdown", markdown, "print the effects table of docs/case-files.md");
   CLI11_PARSE(app, argc, argv);
   try {
     if (*run) return cmd_run(case_path, out, threads, quiet, resume, lowest, lopt);
@@ -123,10 +125,15 @@ int main(int argc, char** argv) {
                   sc.states.size(), sc.effects_fresh.size(), sc.size.text().c_str());
       return 0;
     }
+    if (markdown) {
+      std::fputs(drycell::effects_markdown().c_str(), stdout);
+      return 0;
+    }
     for (const auto& e : drycell::effect_registry()) {
       std::string deps;
       for (const auto& d : e.requires_) deps += (deps.empty() ? " (needs " : ", ") + d;
-      std::printf("%-24s %s%s\n", e.name.c_str(), e.summary.c_str(), deps.empty() ? "" : (deps + ")").c_str());
+      std::printf("%-31s %-12s %s%s\n", e.name.c_str(), drycell::group_name(e.group), e.summary.c_str(),
+                  deps.empty() ? "" : (deps + ")").c_str());
     }
     return 0;
   } catch (const drycell::CaseError& e) {

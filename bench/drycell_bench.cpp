@@ -70,10 +70,10 @@ const std::vector<CaseSpec>& cases() {
   return c;
 }
 
-const std::vector<std::string> kFluid = {"continuity", "equation_of_state", "pressure_force", "viscous_force"};
-const std::vector<std::string> kWall = {"wall_stiffness",       "wall_damping",          "wall_bending",
-                                        "wall_fluid_repulsion", "wall_fluid_attraction", "wall_wall_repulsion"};
-const std::vector<std::string> kTissue = {"pectin", "cell_cell_repulsion"};
+// The passes time the registry's groups (model/registry.cpp), each as far as the case lists them.
+const std::vector<std::string> kFluid = drycell::effects_in(drycell::EffectGroup::Fluid);
+const std::vector<std::string> kWall = drycell::effects_in(drycell::EffectGroup::Wall);
+const std::vector<std::string> kTissue = drycell::effects_in(drycell::EffectGroup::Tissue);
 
 std::string source_dir() {
   if (const char* e = std::getenv("DRYCELL_SOURCE_DIR"); e && *e) return e;

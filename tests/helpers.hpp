@@ -3,6 +3,7 @@
 // states with the same preparation run_scene does, deterministic perturbations
 // and force sums.
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include "model/drying.hpp"
 #include "model/geometry.hpp"
 #include "model/measure.hpp"
+#include "model/registry.hpp"
 #include "model/simulation.hpp"
 
 #ifndef DRYCELL_SOURCE_DIR
@@ -152,6 +154,17 @@ inline std::pair<double, double> pair_range(const State& s, const Neighbours& nb
   return {lo, hi};
 }
 
+// The effect and the registry's dependencies it needs, in registry order.
+inline std::vector<std::string> with_dependencies(const std::string& effect) {
+  std::vector<std::string> todo{effect}, out;
+  for (size_t k = 0; k < todo.size(); ++k)
+    for (const auto& d : find_effect(todo[k])->requires_)
+      if (std::find(todo.begin(), todo.end(), d) == todo.end()) todo.push_back(d);
+  for (const auto& e : effect_registry())
+    if (std::find(todo.begin(), todo.end(), e.name) != todo.end()) out.push_back(e.name);
+  return out;
+}
+
 // A state on which one effect exerts forces, and the effect list (with the
 // registry's dependencies) that evaluates it alone. Coarse resolution: 6 wall
 // particles a side (x0 = 12.5 um for apple).
@@ -164,13 +177,10 @@ struct Scenario {
 inline Scenario scenario(const std::string& effect, std::uint64_t seed) {
   Scenario sc;
   sc.effect = effect;
-  sc.list = {effect};
-  const bool tissue = effect == "pectin" || effect == "cell_cell_repulsion";
+  sc.list = with_dependencies(effect);
+  const bool tissue = find_effect(effect)->group == EffectGroup::Tissue;
   State s = tissue ? make_state(apple(), 6, {2, 1}) : make_state(apple(), 6, {1});
   const double x0 = s.c.x0;
-  if (effect == "pressure_force") sc.list = {"continuity", "equation_of_state", "pressure_force"};
-  if (effect == "viscous_force") sc.list = {"continuity", "viscous_force"};
-  if (effect == "artificial_stress") sc.list = {"continuity", "equation_of_state", "artificial_stress"};
   if (effect == "wall_contraction") {
     record_fresh_reference(s);  // L'0 = set-up lengths
     for (Cell& c : s.cells) c.x_over_x0 = 0.6;

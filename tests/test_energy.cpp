@@ -14,7 +14,7 @@ namespace {
 
 using test::Scenario;
 
-class ForceIsMinusGradient : public ::testing::TestWithParam<const char*> {};
+class ForceIsMinusGradient : public ::testing::TestWithParam<std::string> {};
 
 // Distance of particle i's pairs in the listed families to `edge` (where an
 // energy jumps); infinity if i has no pair.
@@ -96,9 +96,7 @@ TEST_P(ForceIsMinusGradient, CentralDifferences) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EnergyEffects, ForceIsMinusGradient,
-                         ::testing::Values("wall_stiffness", "wall_bending", "wall_contraction", "wall_fluid_repulsion",
-                                           "wall_fluid_attraction", "wall_wall_repulsion", "cell_cell_repulsion",
-                                           "pectin"),
+                         ::testing::ValuesIn(effects_with_energy()),
                          [](const auto& info) { return std::string(info.param); });
 
 }  // namespace

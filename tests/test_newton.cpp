@@ -55,16 +55,19 @@ TEST_P(Newton, NetForceVanishes) {
   }
 }
 
+// Every pair and bonded force of the registry. Torque-free but for the two
+// forces along the relative velocity (SPH viscosity, the ring dashpot),
+// which are not along the line between the particles.
+std::vector<NewtonCase> pair_and_bonded() {
+  std::vector<NewtonCase> out;
+  for (const auto& e : effect_registry())
+    if (e.force == ForceKind::Pair || e.force == ForceKind::Bonded)
+      out.push_back({e.name.c_str(), e.name != "viscous_force" && e.name != "wall_damping"});  // rows are static
+  return out;
+}
+
 INSTANTIATE_TEST_SUITE_P(PairEffects, Newton,
-                         ::testing::Values(NewtonCase{"pressure_force", true}, NewtonCase{"viscous_force", false},
-                                           NewtonCase{"artificial_stress", true},
-                                           NewtonCase{"wall_fluid_repulsion", true},
-                                           NewtonCase{"wall_fluid_attraction", true},
-                                           NewtonCase{"wall_wall_repulsion", true},
-                                           NewtonCase{"cell_cell_repulsion", true}, NewtonCase{"pectin", true},
-                                           NewtonCase{"wall_stiffness", true}, NewtonCase{"wall_damping", false},
-                                           NewtonCase{"wall_bending", true},
-                                           NewtonCase{"wall_contraction", true}),
+                         ::testing::ValuesIn(pair_and_bonded()),
                          [](const auto& info) { return std::string(info.param.effect); });
 
 }  // namespace

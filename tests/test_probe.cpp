@@ -62,7 +62,7 @@ TEST(EffectPower, SharesAddUpToEachCellsTotalPower) {
   EXPECT_EQ(sim.state().p.f.squaredNorm(), 0.0);
 }
 
-class PowerIsMinusEnergyRate : public ::testing::TestWithParam<const char*> {};
+class PowerIsMinusEnergyRate : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(PowerIsMinusEnergyRate, AlongTheVelocities) {
   const std::string name = GetParam();
@@ -93,9 +93,17 @@ TEST_P(PowerIsMinusEnergyRate, AlongTheVelocities) {
   EXPECT_NEAR(power, -rate, 1e-5 * scale) << name << ": power " << power << " W, -dE/dt " << -rate << " W";
 }
 
+// Every effect with an energy but wall_wall_repulsion, which has no pair in
+// range on this tissue (non-bonded walls of one cell stay apart) and so no power.
+std::vector<std::string> energy_effects_doing_work() {
+  std::vector<std::string> out;
+  for (const auto& n : effects_with_energy())
+    if (n != "wall_wall_repulsion") out.push_back(n);
+  return out;
+}
+
 INSTANTIATE_TEST_SUITE_P(EnergyEffects, PowerIsMinusEnergyRate,
-                         ::testing::Values("wall_stiffness", "wall_bending", "wall_contraction", "wall_fluid_repulsion",
-                                           "wall_fluid_attraction", "cell_cell_repulsion", "pectin"),
+                         ::testing::ValuesIn(energy_effects_doing_work()),
                          [](const auto& info) { return std::string(info.param); });
 
 std::string read(const fs::path& p) {
