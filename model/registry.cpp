@@ -12,7 +12,8 @@ const std::vector<EffectInfo>& effect_registry() {
   using G = EffectGroup;
   using F = ForceKind;
   constexpr bool E = true;  // has an energy
-  // Rows in the order the library cases list them in.
+  // Row order is evaluation order within a stage; it is the order the library
+  // cases list them in (the force sums, and so the last bits, follow it).
   static const std::vector<EffectInfo> reg = {
       {"continuity", {}, "SPH continuity for rho* = Z rho (A.15)", make_continuity, G::Fluid, F::None, !E, {}},
       {"density_diffusion", {"continuity"},
@@ -149,8 +150,11 @@ std::string check_effect_list(const std::vector<std::string>& names, std::string
 }
 
 std::vector<std::unique_ptr<Effect>> make_effects(const std::vector<std::string>& names) {
+  // Registry order, then by stage: the order of every force sum is the
+  // registry's, not the case file's (a reordered list gives the same bits).
   std::vector<std::unique_ptr<Effect>> out;
-  for (const auto& n : names) out.push_back(find_effect(n)->make());
+  for (const auto& e : effect_registry())
+    if (std::find(names.begin(), names.end(), e.name) != names.end()) out.push_back(e.make());
   std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
     return static_cast<int>(a->stage()) < static_cast<int>(b->stage());
   });

@@ -30,6 +30,8 @@ struct EffectInfo {
   std::vector<std::string> keys;        // material- and case-file keys it reads
 };
 
+// In evaluation order: within a stage, effects run in this order whatever
+// order a case lists them in.
 const std::vector<EffectInfo>& effect_registry();
 const char* group_name(EffectGroup g);
 const char* force_name(ForceKind f);

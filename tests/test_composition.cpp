@@ -75,16 +75,35 @@ TEST(Composition, UnlistedEffectsLeaveNoTrace) {
   EXPECT_GT(full.state().p.dmass.cwiseAbs().maxCoeff(), 0.0);
 }
 
-TEST(Composition, EffectsRunInStageOrder) {
+TEST(Composition, EffectsRunInStageOrderThenRegistryOrder) {
   // Listed in reverse: make_effects sorts geometry, then thermo, then rates,
-  // keeping the listed order inside a stage.
+  // and within a stage keeps the registry's order, not the list's.
   const auto eff = make_effects({"pressure_force", "equation_of_state", "continuity", "smoothing_length", "cell_height"});
   ASSERT_EQ(eff.size(), 5u);
-  EXPECT_EQ(eff[0]->name(), "smoothing_length");
-  EXPECT_EQ(eff[1]->name(), "cell_height");
+  EXPECT_EQ(eff[0]->name(), "cell_height");
+  EXPECT_EQ(eff[1]->name(), "smoothing_length");
   EXPECT_EQ(eff[2]->name(), "equation_of_state");
-  EXPECT_EQ(eff[3]->name(), "pressure_force");
-  EXPECT_EQ(eff[4]->name(), "continuity");
+  EXPECT_EQ(eff[3]->name(), "continuity");
+  EXPECT_EQ(eff[4]->name(), "pressure_force");
+}
+
+// So a case's list order does not reach the bits: the forces on a wall
+// particle are summed in the same order either way.
+TEST(Composition, ListOrderDoesNotChangeTheBits) {
+  State s = test::make_state(test::apple(), 6, {2, 1});
+  record_fresh_reference(s);  // wall_contraction's rest lengths, at X/X0 = 0.6
+  for (Cell& c : s.cells) c.x_over_x0 = 0.6;
+  test::perturb(s, 11, 0.1 * s.c.x0, 0.01);
+  std::vector<std::string> list = {"continuity", "equation_of_state", "pressure_force", "viscous_force",
+                                   "wall_stiffness", "wall_bending", "wall_fluid_repulsion", "wall_contraction",
+                                   "pectin", "cell_cell_repulsion", "cell_height", "smoothing_length"};
+  Simulation a(s, list);
+  std::reverse(list.begin(), list.end());
+  Simulation b(s, list);
+  a.compute_rates(2e-9), b.compute_rates(2e-9);
+  EXPECT_GT(a.state().p.f.cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_TRUE(a.state().p.f == b.state().p.f);
+  EXPECT_TRUE(a.state().p.drho2d == b.state().p.drho2d);
 }
 
 TEST(Composition, CheckEffectListErrors) {
