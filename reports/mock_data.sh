@@ -66,6 +66,25 @@ for i in $(seq 10 34); do
   echo "C$i,filler,filler check number $i to test pagination of long tables,grape_porous$(( (i % 4 + 1) * 5 ))_quick,$v,0.$i,0.5,0.1,$((i % 2)),$( [ "$v" = PASS ] || echo "made-up reason $i" )"
 done >> "$d/checks.csv"
 
+# What the C++ derives from checks.csv (validation/report_data.cpp): verdict per group, the
+# verdict matrix (worst verdict per case and group; checks without a case under one row) and
+# the findings sentences. Here from the made-up checks, by the same rules.
+awk -F, 'NR == 1 { print "group,required,checks,pass,fail,inconclusive,not_applicable,verdict" > G
+                   print "case,group,verdict" > M; next }
+  { g = $2; if (!(g in t)) og[++ng] = g; t[g]++; if ($9 == 1) r[g] = 1; n[g, $5]++
+    c = ($4 ~ /^(apple|grape)_/ ? $4 : "(literature_and_claims)"); k = c "," g
+    if (!(k in w) || $5 == "FAIL" || ($5 == "INCONCLUSIVE" && w[k] != "FAIL") || ($5 == "PASS" && w[k] == "NOT APPLICABLE")) { if (!(k in w)) ok[++nk] = k; w[k] = $5 } }
+  END { for (i = 1; i <= ng; i++) { g = og[i]
+          v = n[g, "FAIL"] ? "FAIL" : n[g, "INCONCLUSIVE"] ? "INCONCLUSIVE" : n[g, "PASS"] ? "PASS" : "NOT APPLICABLE"
+          print g "," (r[g] + 0) "," t[g] "," (n[g, "PASS"] + 0) "," (n[g, "FAIL"] + 0) "," (n[g, "INCONCLUSIVE"] + 0) "," (n[g, "NOT APPLICABLE"] + 0) "," v > G }
+        for (i = 1; i <= nk; i++) print ok[i] "," w[ok[i]] > M }' G="$d/group_verdicts.csv" M="$d/verdict_matrix.csv" "$d/checks.csv"
+cat > "$d/findings.txt" <<'EOF'
+Verdict: FAIL. 34 checks (made-up): the required checks C04 and C08 fail.
+Reproduces the paper: pores shrink during drying (grape; expected < 1): 0.61.
+Does not reproduce the paper: porosity resists shrinkage (apple; expected A_porous > A_dense at X/X0=0.3): 0.47 vs 0.45, by 0.02 the other way.
+Drying readings: a made-up sentence long enough to wrap onto a second line of the first page of the report so that the layout of wrapped findings is exercised by the mock data as well as the short ones.
+EOF
+
 # pictures.csv: real snapshots where they exist
 {
   echo "case,material,variant,x_nominal,xyz"

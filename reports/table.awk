@@ -13,6 +13,8 @@
 #                                      (wrapped at the page width)
 #   -v lpp=52                          text lines per page (for font 13 on the 13.3 x 8.3 in page)
 #   -v fs=13                           monospace font size
+# The last output line is "# pages N" (the number of pages drawn). In text mode a line ending
+# in " FAIL" is drawn red.
 function trim(s) { gsub(/^[ \t\r]+|[ \t\r]+$/, "", s); return s }
 function q(s) { gsub(/'/, "''", s); return "'" s "'" }
 function rep(c, n,   s) { s = ""; while (n-- > 0) s = s c; return s }
@@ -33,7 +35,7 @@ function wrap(s, w,   n, cut, i) {
 function addline(txt, col) { L[++nl] = txt; LC[nl] = col }
 function endrow() { R[++nr] = nl }            # rows end after line nl (rows never split)
 BEGIN {
-    FS = ","; nl = 0; nr = 0; width = int(185 * 13 / (fs ? fs : 13))
+    FS = ","; nl = 0; nr = 0; width = int(170 * 13 / (fs ? fs : 13))
     if (lpp == 0) lpp = 52
     if (mode != "text") {
         nc = split(cols, C, ","); split(widths, Wd, ",")
@@ -50,7 +52,8 @@ mode == "text" {
     if (NR == 1) { title = $0; next }
     ind = match($0, /^ +/) ? RLENGTH : 0
     n = wrap($0, width - ind - 4)
-    for (i = 1; i <= n; i++) { addline(rep(" ", ind + (i > 1 ? 4 : 0)) W[i], "#000000"); endrow() }
+    tcol = ($0 ~ / FAIL *$/) ? "#c0392b" : "#000000"     # a line ending in FAIL (a group's verdict): red
+    for (i = 1; i <= n; i++) { addline(rep(" ", ind + (i > 1 ? 4 : 0)) W[i], tcol); endrow() }
     next
 }
 NR == 1 { for (i = 1; i <= NF; i++) H[trim($i)] = i; next }
@@ -118,4 +121,5 @@ END {
         }
         print "plot -1 notitle"
     }
+    print "# pages " np                      # make_report.sh numbers the pages from this line
 }

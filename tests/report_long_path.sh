@@ -19,7 +19,7 @@ for len in 9 23 37 51 65 340; do
     if ! bash "$deep/reports/make_report.sh" "$deep/data" "$deep/out" 2> "$base/err" || grep -q 'gnuplot failed' "$base/err"; then
         cat "$base/err" >&2; echo "report_long_path: the report failed under a ${#deep}-character path" >&2; exit 1
     fi
-    for f in fig_accuracy_cost fig_accuracy_convergence fig_stability_map fig_single_cell_metrics fig_tissue_apple_mini_quick_0.60 validation; do
+    for f in fig_accuracy_cost fig_accuracy_convergence fig_stability_map fig_single_cell_metrics fig_tissue_apple_mini_quick_0.60 fig_verdict_matrix validation; do
         ext=png; [ $f = validation ] && ext=pdf
         [ -s "$deep/out/$f.$ext" ] || { ls "$deep/out" >&2; echo "report_long_path: $f.$ext missing under a ${#deep}-character path" >&2; exit 1; }
     done

@@ -165,3 +165,39 @@ TEST(ChecksCsv, CasesAreChosenByMetadata) {
   EXPECT_EQ(select(runs, {"apple", "tissue", Porosity::Porous}).size(), 2u);  // the mini tissue outside the series
   EXPECT_EQ(select(runs, {"apple", "tissue", Porosity::Dense, true}).size(), 4u);
 }
+
+// The report's first page and verdict matrix (issue 17 point 8): tidy tables
+// of the check list, the group's verdict its worst one.
+TEST(ReportData, GroupVerdictsMatrixAndFindings) {
+  auto check = [](std::string id, std::string group, std::string case_name, Verdict v, bool required) {
+    CheckResult c{id, group, "a check", case_name.empty() ? "apple tissues" : case_name, v, "0.5", "0.4", "+-0.1", "",
+                  required, case_name};
+    return c;
+  };
+  const std::vector<CheckResult> cs = {
+      check("mass_balance-1", "mass_balance", "apple_x06", Verdict::Pass, true),
+      check("mass_balance-2", "mass_balance", "grape_x06", Verdict::Fail, true),
+      check("trend-3", "trend", "", Verdict::Pass, false),
+      check("trend-4", "trend", "", Verdict::NotApplicable, false),
+      check("claim-5", "claim", "", Verdict::Inconclusive, false),
+      check("claim-6", "claim", "", Verdict::Pass, false),
+  };
+  EXPECT_EQ(group_verdicts_csv(cs),
+            "group,required,checks,pass,fail,inconclusive,not_applicable,verdict\n"
+            "mass_balance,1,2,1,1,0,0,FAIL\n"
+            "trend,0,2,1,0,0,1,PASS\n"
+            "claim,0,2,1,0,1,0,INCONCLUSIVE\n");
+  EXPECT_EQ(verdict_matrix_csv(cs),
+            "case,group,verdict\n"
+            "apple_x06,mass_balance,PASS\n"
+            "grape_x06,mass_balance,FAIL\n"
+            "(literature_and_claims),trend,PASS\n"
+            "(literature_and_claims),claim,INCONCLUSIVE\n");
+  const std::string f = findings_txt({}, cs, Reference{});
+  EXPECT_EQ(f.rfind("Verdict: FAIL. 6 checks: 3 PASS, 1 FAIL, 1 INCONCLUSIVE, 1 NOT APPLICABLE; 1 of the 2 required", 0), 0u)
+      << f;
+  EXPECT_NE(f.find("trend (not required): 1 of 1 judged checks pass (1 not applicable)."), std::string::npos) << f;
+  EXPECT_NE(f.find("Undecided (within the runs' noise): a check (apple tissues; expected 0.4): 0.5."), std::string::npos)
+      << f;
+  EXPECT_NE(f.find("\nDrying readings: "), std::string::npos) << f;
+}

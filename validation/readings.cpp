@@ -118,7 +118,14 @@ std::string readings_md(const std::vector<CaseRun>& runs, const Reference& ref, 
       << " | " << (d ? fmt(d->P) : "-") << " | " << fmt(s.worst_moisture, 4) << " | "
       << fmt(100 * s.worst_consistency, 1) << " % |\n";
   }
-  // The sentence, from the numbers above.
+  o << "\n**Which reading the evidence supports.** " << readings_finding(runs, ref) << "\n";
+  return o.str();
+}
+
+std::string readings_finding(const std::vector<CaseRun>& runs, const Reference& ref) {
+  const auto series = reading_series(runs);
+  std::ostringstream o;
+  // The sentence, from the numbers of the readings table.
   double turgor_lowest = 1, turgor_moist = 0, pm_lowest = 1, pm_moist = 0, pm_cons = 0, pm_cons_at = NAN;
   bool have_t = false, have_p = false;
   for (const auto& s : series) {
@@ -140,7 +147,7 @@ std::string readings_md(const std::vector<CaseRun>& runs, const Reference& ref, 
     if (p.quantity == "A/A0")
       lit += (lit.empty() ? "" : "; ") + p.material + " A/A0 " + fmt(p.value, 2) + " at X/X0 " + fmt(p.x, 2) + " (" +
              p.source + ")";
-  o << "\n**Which reading the evidence supports.** The paper's text makes X/X0 an input (\"a moisture content-based "
+  o << "The paper's text makes X/X0 an input (\"a moisture content-based "
        "simulation approach\", the wall mass set for \"the particular dryness state\", dried cells with \"turgor "
        "loss\" and \"wrinkling\"), which is the prescribed-moisture reading";
   if (have_t)
@@ -160,7 +167,6 @@ std::string readings_md(const std::vector<CaseRun>& runs, const Reference& ref, 
     o << " The prescribed-moisture runs reach measured X/X0 " << fmt(pm_lowest)
       << " with the SPH consistency error within the paper's 3 % at every state (worst " << fmt(100 * pm_cons, 1)
       << " %).";
-  o << "\n";
   return o.str();
 }
 

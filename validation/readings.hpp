@@ -34,5 +34,7 @@ std::string readings_data(const std::vector<CaseRun>& runs, const Reference& ref
 
 // The report section: a table of each series' driest state and the sentence.
 std::string readings_md(const std::vector<CaseRun>& runs, const Reference& ref, const std::string& judged_reading);
+// Just the sentence (one line, no markup): the report's first page shows it.
+std::string readings_finding(const std::vector<CaseRun>& runs, const Reference& ref);
 
 }  // namespace drycell::validation

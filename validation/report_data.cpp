@@ -1,5 +1,6 @@
 #include "report_data.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <ctime>
 #include <filesystem>
@@ -191,6 +192,116 @@ std::string checks_csv(const std::vector<CheckResult>& cs) {
   return o.str();
 }
 
+namespace {
+
+int rank(Verdict v) {  // the worse verdict wins a cell of the matrix
+  switch (v.kind()) {
+    case Verdict::Fail: return 3;
+    case Verdict::Inconclusive: return 2;
+    case Verdict::Pass: return 1;
+    default: return 0;
+  }
+}
+
+std::string cut(std::string t, std::size_t n) {
+  t = clean(t);
+  return t.size() <= n ? t : t.substr(0, n - 3) + "...";
+}
+
+}  // namespace
+
+std::string group_verdicts_csv(const std::vector<CheckResult>& cs) {
+  struct G {
+    std::string name;
+    bool required = false;
+    int n[4] = {0, 0, 0, 0};
+  };
+  std::vector<G> gs;
+  for (const auto& c : cs) {
+    auto it = std::find_if(gs.begin(), gs.end(), [&](const G& g) { return g.name == c.group; });
+    if (it == gs.end()) gs.push_back({c.group, c.required, {0, 0, 0, 0}}), it = gs.end() - 1;
+    it->required = it->required || c.required;
+    ++it->n[c.verdict.kind()];
+  }
+  std::ostringstream o;
+  o << "group,required,checks,pass,fail,inconclusive,not_applicable,verdict\n";
+  for (const auto& g : gs) {
+    const int total = g.n[0] + g.n[1] + g.n[2] + g.n[3];
+    const char* v = g.n[Verdict::Fail] ? "FAIL" : g.n[Verdict::Inconclusive] ? "INCONCLUSIVE"
+                    : g.n[Verdict::Pass] ? "PASS" : "NOT APPLICABLE";
+    o << g.name << "," << (g.required ? 1 : 0) << "," << total << "," << g.n[Verdict::Pass] << ","
+      << g.n[Verdict::Fail] << "," << g.n[Verdict::Inconclusive] << "," << g.n[Verdict::NotApplicable] << "," << v
+      << "\n";
+  }
+  return o.str();
+}
+
+std::string verdict_matrix_csv(const std::vector<CheckResult>& cs) {
+  // (case, group) -> worst verdict, cases and groups in order of first appearance.
+  std::vector<std::pair<std::pair<std::string, std::string>, Verdict>> cells;
+  for (const auto& c : cs) {
+    const std::string k = c.case_name.empty() ? "(literature_and_claims)" : c.case_name;
+    auto it = std::find_if(cells.begin(), cells.end(),
+                           [&](const auto& e) { return e.first.first == k && e.first.second == c.group; });
+    if (it == cells.end()) cells.push_back({{k, c.group}, c.verdict});
+    else if (rank(c.verdict) > rank(it->second)) it->second = c.verdict;
+  }
+  std::ostringstream o;
+  o << "case,group,verdict\n";
+  for (const auto& [k, v] : cells) o << clean(k.first) << "," << clean(k.second) << "," << v << "\n";
+  return o.str();
+}
+
+std::string findings_txt(const std::vector<CaseRun>& runs, const std::vector<CheckResult>& cs, const Reference& ref) {
+  std::ostringstream o;
+  int n[4] = {0, 0, 0, 0}, req = 0, req_fail = 0;
+  for (const auto& c : cs) {
+    ++n[c.verdict.kind()];
+    if (c.required) ++req, req_fail += c.verdict == Verdict::Fail ? 1 : 0;
+  }
+  o << "Verdict: " << (req_fail ? "FAIL" : "PASS") << ". " << cs.size() << " checks: " << n[Verdict::Pass]
+    << " PASS, " << n[Verdict::Fail] << " FAIL, " << n[Verdict::Inconclusive] << " INCONCLUSIVE, "
+    << n[Verdict::NotApplicable] << " NOT APPLICABLE; " << req_fail << " of the " << req
+    << " required (health) checks fail.\n";
+  std::string failed;
+  for (const auto& c : cs)
+    if (c.required && c.verdict == Verdict::Fail) failed += (failed.empty() ? "" : "; ") + c.id + " " + c.subject;
+  if (!failed.empty()) o << "Required checks that fail: " << cut(failed, 400) << ".\n";
+  // The other groups that do not fail the profile (literature, the judged
+  // reading's moisture and fluid order): one sentence each, naming what fails.
+  std::vector<std::string> groups;
+  for (const auto& c : cs)
+    if (!c.required && c.group != "claim" && c.group.find("_other_reading") == std::string::npos &&
+        std::find(groups.begin(), groups.end(), c.group) == groups.end())
+      groups.push_back(c.group);
+  for (const auto& g : groups) {
+    int judged = 0, agree = 0, na = 0;
+    std::string off;
+    for (const auto& c : cs) {
+      if (c.group != g || c.required) continue;
+      if (c.verdict == Verdict::NotApplicable) { ++na; continue; }
+      ++judged;
+      if (c.verdict == Verdict::Pass) ++agree;
+      else off += (off.empty() ? "" : "; ") + c.check + " (" + c.subject + "): expected " + c.expected;
+    }
+    o << g << " (not required): " << agree << " of " << judged << " judged checks pass";
+    if (na) o << " (" << na << " not applicable)";
+    if (!off.empty()) o << "; not passing: " << cut(off, 500);
+    o << ".\n";
+  }
+  // The paper's claims: one sentence each, with the numbers.
+  for (const auto& c : cs) {
+    if (c.group != "claim") continue;
+    const char* how = c.verdict == Verdict::Pass ? "Reproduces the paper"
+                      : c.verdict == Verdict::Fail ? "Does not reproduce the paper"
+                      : c.verdict == Verdict::Inconclusive ? "Undecided (within the runs' noise)" : "Not tested";
+    o << how << ": " << clean(c.check) << " (" << clean(c.subject) << "; expected " << clean(c.expected)
+      << "): " << cut(c.measured, 260) << ".\n";
+  }
+  o << "Drying readings: " << readings_finding(runs, ref) << "\n";
+  return o.str();
+}
+
 void write_report_data(const std::vector<CaseRun>& runs, const std::vector<CheckResult>& checks,
                        const ReportOptions& opt) {
   const std::string data = opt.out_dir + "/data";
@@ -206,6 +317,9 @@ void write_report_data(const std::vector<CaseRun>& runs, const std::vector<Check
                 fs::copy_options::overwrite_existing);
   fs::copy_file(opt.root + "/reference_data/literature_trends.csv", data + "/literature_trends.csv",
                 fs::copy_options::overwrite_existing);
+  atomic_write(data + "/group_verdicts.csv", group_verdicts_csv(checks));
+  atomic_write(data + "/verdict_matrix.csv", verdict_matrix_csv(checks));
+  atomic_write(data + "/findings.txt", findings_txt(runs, checks, opt.ref ? *opt.ref : Reference{}));
   atomic_write(opt.out_dir + "/summary.md", summary_md(runs, checks, opt));
 }
 

@@ -22,6 +22,16 @@ struct ReportOptions {
 // data/checks.csv: one row per check, in run_checks order.
 std::string checks_csv(const std::vector<CheckResult>& cs);
 
+// data/group_verdicts.csv: one row per check group (in check order) with its
+// counts per verdict, whether it is required, and the group's worst verdict.
+std::string group_verdicts_csv(const std::vector<CheckResult>& cs);
+// data/verdict_matrix.csv (case,group,verdict): the worst verdict of each case
+// and group; checks without a case (literature, claims) under one row.
+std::string verdict_matrix_csv(const std::vector<CheckResult>& cs);
+// data/findings.txt: the report's first page in plain sentences with their
+// numbers, one per line (verdict, literature groups, claims, readings).
+std::string findings_txt(const std::vector<CaseRun>& runs, const std::vector<CheckResult>& cs, const Reference& ref);
+
 void write_report_data(const std::vector<CaseRun>& runs, const std::vector<CheckResult>& checks,
                        const ReportOptions& opt);
 // Returns gnuplot's exit status (0 when the figures were made).
