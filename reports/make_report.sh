@@ -23,7 +23,7 @@ made=()
 pdfnames=()                                                  # figures in PDF page order
 root=$(dirname "$rep")                                       # the project root
 rel() { case "$1" in "$root"/*) printf '%s' "${1#"$root"/}" ;; *) printf '%s' "$1" ;; esac; }
-skip() { echo "make_report: skipping $1: $2" >&2; skipped+=("$1: $(rel "$2")"); }
+skip() { echo "make_report: skipping $1: $2" >&2; skipped+=("$1: ${2//"$root/"/}"); }
 sel() { awk -f "$rep/csvsel.awk" "$@"; }                 # sel -v where=... FILE
 rows() { [ -r "$2" ] && sel -v where="$1" -v count=1 ${3:+-v need="$3"} "$2" || echo 0; }
 common="datadir='$data'; outdir='$out'; rep='$rep'"
@@ -152,7 +152,7 @@ pages() { sed -n 's/^# pages //p' "$1" | tail -n 1; }      # pages a table.awk s
     echo "Normalised metrics: A/A0 etc. against each case's fresh equilibrium; X/X0 on the figures is the nominal state"
     echo "(fig_measured_moisture shows the measured one). Tissue figures draw the best resolution per variant (paper > quick > coarse)."
 } > "$work/title.txt"
-awk -f "$rep/table.awk" -v mode=text -v lpp=40 -v fs=13 "$work/title.txt" > "$work/title.gp"
+awk -f "$rep/table.awk" -v mode=text -v lpp=56 -v fs=10 "$work/title.txt" > "$work/title.gp"
 
 # Appendix tables. The id column is as wide as the longest id (ids are never broken).
 if [ -r "$ck" ]; then

@@ -274,29 +274,51 @@ std::string findings_txt(const std::vector<CaseRun>& runs, const std::vector<Che
     if (!c.required && c.group != "claim" && c.group.find("_other_reading") == std::string::npos &&
         std::find(groups.begin(), groups.end(), c.group) == groups.end())
       groups.push_back(c.group);
+  // Checks that do not pass, one entry per check text with its subjects.
+  auto not_passing = [](std::vector<std::pair<std::string, std::string>>& list, const CheckResult& c) {
+    const std::string what = clean(c.check) + " (expected " + clean(c.expected) + ")";
+    auto it = std::find_if(list.begin(), list.end(), [&](const auto& e) { return e.first == what; });
+    if (it == list.end()) list.push_back({what, clean(c.subject)});
+    else it->second += "; " + clean(c.subject);
+  };
+  auto joined = [](const std::vector<std::pair<std::string, std::string>>& list) {
+    std::string t;
+    for (const auto& [what, subjects] : list) t += (t.empty() ? "" : "; ") + what + ": " + subjects;
+    return t;
+  };
   for (const auto& g : groups) {
     int judged = 0, agree = 0, na = 0;
-    std::string off;
+    std::vector<std::pair<std::string, std::string>> off;
     for (const auto& c : cs) {
       if (c.group != g || c.required) continue;
       if (c.verdict == Verdict::NotApplicable) { ++na; continue; }
       ++judged;
       if (c.verdict == Verdict::Pass) ++agree;
-      else off += (off.empty() ? "" : "; ") + c.check + " (" + c.subject + "): expected " + c.expected;
+      else not_passing(off, c);
     }
-    o << g << " (not required): " << agree << " of " << judged << " judged checks pass";
+    if (judged == 0) o << g << " (not required): no check could be judged";
+    else o << g << " (not required): " << agree << " of " << judged << " judged checks pass";
     if (na) o << " (" << na << " not applicable)";
-    if (!off.empty()) o << "; not passing: " << cut(off, 500);
+    if (!off.empty()) o << "; not passing: " << cut(joined(off), 320);
     o << ".\n";
   }
-  // The paper's claims: one sentence each, with the numbers.
+  // The paper's claims: one sentence each, with the numbers; the untested ones together.
+  std::vector<std::string> untested;
   for (const auto& c : cs) {
     if (c.group != "claim") continue;
+    if (c.verdict == Verdict::NotApplicable) {
+      if (std::find(untested.begin(), untested.end(), clean(c.check)) == untested.end()) untested.push_back(clean(c.check));
+      continue;
+    }
     const char* how = c.verdict == Verdict::Pass ? "Reproduces the paper"
-                      : c.verdict == Verdict::Fail ? "Does not reproduce the paper"
-                      : c.verdict == Verdict::Inconclusive ? "Undecided (within the runs' noise)" : "Not tested";
+                      : c.verdict == Verdict::Fail ? "Does not reproduce the paper" : "Undecided (within the runs' noise)";
     o << how << ": " << clean(c.check) << " (" << clean(c.subject) << "; expected " << clean(c.expected)
-      << "): " << cut(c.measured, 260) << ".\n";
+      << "): " << cut(c.measured, 200) << ".\n";
+  }
+  if (!untested.empty()) {
+    std::string t;
+    for (const auto& u : untested) t += (t.empty() ? "" : "; ") + u;
+    o << "Claims not tested (no cases for them in this run set): " << cut(t, 400) << ".\n";
   }
   o << "Drying readings: " << readings_finding(runs, ref) << "\n";
   return o.str();
