@@ -280,7 +280,8 @@ TEST(Checks, OtherReadingIsShownNotJudged) {
   EXPECT_EQ(find(cs, "consistency", "apple_dense_prescribed_quick"), nullptr);
   // Judged on the prescribed reading instead, the same case is required and fails the profile.
   cfg.judged_reading = "prescribed_moisture";
-  const CheckResult* r = find(run_checks(runs, ref, cfg), "consistency", "apple_dense_prescribed_quick");
+  const auto judged_pm = run_checks(runs, ref, cfg);  // kept: find() points into it
+  const CheckResult* r = find(judged_pm, "consistency", "apple_dense_prescribed_quick");
   ASSERT_NE(r, nullptr);
   EXPECT_TRUE(r->required);
   EXPECT_EQ(r->verdict, "FAIL");
