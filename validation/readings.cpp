@@ -5,6 +5,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include "checks.hpp"
+
 namespace drycell::validation {
 
 namespace {
@@ -139,7 +141,8 @@ std::string readings_finding(const std::vector<CaseRun>& runs, const Reference& 
       pm_lowest = std::min(pm_lowest, d->x_measured), pm_moist = std::max(pm_moist, s.worst_moisture);
       pm_cons = std::max(pm_cons, s.worst_consistency);
       for (const auto& r : s.rows)  // the wettest state past the paper's 3 %
-        if (std::abs(r.consistency) > 0.03 && !(r.x_measured <= pm_cons_at)) pm_cons_at = r.x_measured;
+        if (std::abs(r.consistency) > CheckConfig{}.consistency_tol && !(r.x_measured <= pm_cons_at))
+          pm_cons_at = r.x_measured;
     }
   }
   std::string lit;
