@@ -100,8 +100,7 @@ const Prepared& prepared(const std::string& key) {
     throw std::runtime_error(e.what());
   }
   const auto& sc = p->scene;
-  State s = drycell::build_state(sc.material, sc.layout);  // sets D_setup
-  s.c.relaxation_time = sc.relaxation_time;                 // used only if relaxation_damping is listed
+  State s = drycell::scene_start_state(sc);                 // the set-up every run starts from
   drycell::apply_dryness(s, sc.drying, 1.0, 1.0, 0.0);      // fresh state, as run_state does
   Simulation sim(std::move(s), sc.effects_fresh);
   p->dt = sc.run.dt > 0 ? sc.run.dt : sc.run.dt_factor * sim.stable_dt();

@@ -14,27 +14,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Case and material files are a few kB; a larger one is not one of ours
-// (and reading a huge one would make `check` slow).
-constexpr std::uintmax_t kMaxFileBytes = 1 << 20;
-
-toml::table parse_file(const std::string& path, const std::string& what) {
-  std::error_code ec;
-  const auto st = fs::status(path, ec);
-  if (!fs::exists(st)) throw CaseError{path, what, "file not found"};
-  if (fs::is_directory(st)) throw CaseError{path, what, "is a directory, not a file"};
-  if (!fs::is_regular_file(st)) throw CaseError{path, what, "is not a regular file"};
-  if (fs::file_size(path, ec) > kMaxFileBytes)
-    throw CaseError{path, what, "larger than 1 MiB: not a case or material file"};
-  try {
-    return toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    const auto& src = e.source();
-    throw CaseError{path, "line " + std::to_string(src.begin.line),
-                    "not valid TOML: " + std::string(e.description())};
-  }
-}
-
 void require(bool ok, Section& s, const std::string& key, const std::string& reason) {
   if (!ok) s.fail(key, reason);
 }
@@ -76,7 +55,7 @@ void check_size(const Scene& sc, Section& g, const LoadOptions& opt) {
 }  // namespace
 
 Material load_material(const std::string& path) {
-  const toml::table root = parse_file(path, "material");
+  const toml::table root = parse_toml_file(path, "material");
   Section top(&root, path, "");
   Section meta = top.sub("material", true);
   Material m;
@@ -131,7 +110,7 @@ Material load_material(const std::string& path) {
 }
 
 Scene load_scene(const std::string& case_path, const LoadOptions& opt) {
-  const toml::table root = parse_file(case_path, "case");
+  const toml::table root = parse_toml_file(case_path, "case");
   Section top(&root, case_path, "");
   Scene sc;
   sc.case_file = case_path;

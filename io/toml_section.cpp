@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 
 namespace drycell {
 
@@ -139,6 +140,29 @@ void Section::finish() const {
   if (!t_) return;
   for (const auto& [k, v] : *t_)
     if (!used_.count(std::string(k.str()))) throw CaseError{file_, path(std::string(k.str())), "unknown key"};
+}
+
+constexpr std::uintmax_t kMaxFileBytes = 1 << 20;
+
+toml::table parse_toml_file(const std::string& path, const std::string& what) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const auto st = fs::status(path, ec);
+  if (!fs::exists(st)) throw CaseError{path, what, "file not found"};
+  if (fs::is_directory(st)) throw CaseError{path, what, "is a directory, not a file"};
+  if (!fs::is_regular_file(st)) throw CaseError{path, what, "is not a regular file"};
+  if (fs::file_size(path, ec) > kMaxFileBytes) throw CaseError{path, what, "larger than 1 MiB: not a DryCell input file"};
+  try {
+    return toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw CaseError{path, "line " + std::to_string(e.source().begin.line),
+                    "not valid TOML: " + std::string(e.description())};
+  }
+}
+
+void reject_unknown_keys(const toml::table& t, const std::string& path, const std::set<std::string>& known) {
+  for (const auto& [k, _] : t)
+    if (!known.count(std::string(k.str()))) throw CaseError{path, std::string(k.str()), "unknown key"};
 }
 
 }  // namespace drycell

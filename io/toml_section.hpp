@@ -11,6 +11,15 @@
 
 namespace drycell {
 
+// Reads a TOML file of ours (case, material, study): a missing file, a
+// directory, a file above 1 MiB (not one of ours; reading a huge one would
+// make `check` slow) or invalid TOML is a CaseError naming the file; `what`
+// is the key the message gives for the file itself.
+toml::table parse_toml_file(const std::string& path, const std::string& what);
+
+// Top-level keys of a file that must each be one of `known`.
+void reject_unknown_keys(const toml::table& t, const std::string& path, const std::set<std::string>& known);
+
 class Section {
  public:
   static constexpr long kIntMax = 2147483647;  // the largest value that fits an int

@@ -73,13 +73,6 @@ inline std::string sci(double v) {
   return o.str();
 }
 
-// The state run_scene starts a scene from (build_state plus its additions).
-inline State state_for_scene(const Scene& sc) {
-  State s = make_state(sc.material, sc.layout.per_side, sc.layout.row_counts);
-  s.c.relaxation_time = sc.relaxation_time;
-  return s;
-}
-
 // Deterministic uniform numbers in [-1, 1) (splitmix64: the same sequence with
 // every compiler and standard library, unlike std::uniform_real_distribution).
 class Rng {

@@ -14,7 +14,7 @@ namespace {
 StateResult run_fresh(Scene sc, double max_time) {
   sc.run.max_time = max_time;
   sc.run.max_steps = 10000000;
-  Simulation sim(state_for_scene(sc), sc.effects_fresh);
+  Simulation sim(scene_start_state(sc), sc.effects_fresh);
   return run_state(sim, 1.0, 1.0, sc.drying, sc.run, nullptr);
 }
 

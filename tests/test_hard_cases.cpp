@@ -104,7 +104,7 @@ TEST(HardCases, GrapePorousTissueDrivenToATenth) {
   RunControl rc = sc.run;
   rc.dt = 0;
   rc.dt_factor = 0.9;
-  State s = test::state_for_scene(sc);
+  State s = scene_start_state(sc);
   auto run = [&](State st, double from, double to, double time, const std::vector<std::string>& effects) {
     Simulation sim(std::move(st), effects);
     RunControl r = rc;

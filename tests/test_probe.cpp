@@ -29,7 +29,7 @@ Scene mini_dense() {
 }
 
 Simulation moving_tissue(const Scene& sc) {
-  State s = test::state_for_scene(sc);
+  State s = scene_start_state(sc);
   record_fresh_reference(s);  // the set-up as the fresh reference, and a dried state:
   for (Cell& c : s.cells) c.x_over_x0 = 0.4;  // wall contraction and wall drying act
   test::perturb(s, 2718, 0.1 * s.c.x0, 1e-3);  // enough to bring some fluid inside the wall-fluid gap

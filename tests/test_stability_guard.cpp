@@ -96,7 +96,7 @@ TEST(StabilityGuard, CatchesRunawaySpeed) {
 // A NaN injected mid-run stops the state at the next check with the step.
 TEST(StabilityGuard, RunStopsAtInjectedNaN) {
   const Scene sc = load_scene(source_path("cases/single_cell/apple_fresh_coarse.toml"));
-  Simulation sim(state_for_scene(sc), sc.effects_fresh);
+  Simulation sim(scene_start_state(sc), sc.effects_fresh);
   for (int n = 0; n < 250; ++n) sim.step(sc.run.dt);
   sim.state().p.v(0, sim.state().cells[0].fluid_begin) = std::nan("");
   RunControl rc = sc.run;

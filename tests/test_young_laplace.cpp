@@ -16,7 +16,7 @@ namespace {
 TEST(YoungLaplace, FreshAppleCellHoopTensionCarriesTurgor) {
   const Scene sc = load_scene(test::source_path("cases/single_cell/apple_fresh_coarse.toml"));
   ASSERT_EQ(sc.states.front(), 1.0);
-  Simulation sim(test::state_for_scene(sc), sc.effects_fresh);
+  Simulation sim(scene_start_state(sc), sc.effects_fresh);
   DryingControl dry = sc.drying;
   dry.ramp_time = 0;  // as run_scene does for the fresh state
   const StateResult res = run_state(sim, 1.0, 1.0, dry, sc.run, nullptr);

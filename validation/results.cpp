@@ -31,8 +31,6 @@ const StateRow* CaseRun::at(double x) const {
 
 namespace {
 
-double num(const std::string& s) { return CsvTable::to_number(s); }
-
 // cells.csv through its column table (io/run_tables.hpp). The fluid-order
 // columns exist in run folders made since 2026-12-16; an older folder simply
 // has none (the check then says NOT APPLICABLE).

@@ -46,13 +46,7 @@ std::string set_key(std::string text, const std::string& key, const std::string&
 }  // namespace
 
 StudySpec load_study(const std::string& path) {
-  if (!fs::exists(path)) throw CaseError{path, "study", "file not found"};
-  toml::table t;
-  try {
-    t = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    throw CaseError{path, "line " + std::to_string(e.source().begin.line), std::string(e.description())};
-  }
+  const toml::table t = parse_toml_file(path, "study");
   StudySpec s;
   s.file = path;
   Section root(&t, path, "");
@@ -84,8 +78,7 @@ StudySpec load_study(const std::string& path) {
     sc.finish();
     s.scenes.push_back(e);
   }
-  for (const auto& [k, _] : t)
-    if (k.str() != "study" && k.str() != "scene") throw CaseError{path, std::string(k.str()), "unknown key"};
+  reject_unknown_keys(t, path, {"study", "scene"});
   return s;
 }
 

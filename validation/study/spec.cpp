@@ -31,13 +31,7 @@ std::vector<double> values_or_range(Section& s, const std::string& what) {
 }  // namespace
 
 StudySpec load_study_file(const std::string& path) {
-  if (!fs::exists(path)) throw CaseError{path, "study", "file not found"};
-  toml::table t;
-  try {
-    t = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    throw CaseError{path, "line " + std::to_string(e.source().begin.line), std::string(e.description())};
-  }
+  const toml::table t = parse_toml_file(path, "study");
   StudySpec s;
   s.file = path;
   Section top(&t, path, "");
@@ -131,9 +125,7 @@ StudySpec load_study_file(const std::string& path) {
     s.slurm.max_cpus = static_cast<int>(sl.integer("max_cpus", 2));
     sl.finish();
   }
-  const std::set<std::string> known = {"study", "porosity", "resolution", "parameter", "sensitivity", "slurm"};
-  for (const auto& [k, _] : t)
-    if (!known.count(std::string(k.str()))) throw CaseError{path, std::string(k.str()), "unknown key"};
+  reject_unknown_keys(t, path, {"study", "porosity", "resolution", "parameter", "sensitivity", "slurm"});
   return s;
 }
 
