@@ -104,6 +104,7 @@ Material load_material(const std::string& path) {
   if (m.wall_dry_fraction < 0 || m.wall_dry_fraction >= 1)
     cal.fail("wall_dry_fraction", "must be in [0, 1)");
   m.osmosis_cell_mean = cal.choice("osmosis_pressure", {"particle", "cell_mean"}, std::string("particle")) == "cell_mean";
+  m.cohesion_pressure = cal.positive("cohesion_pressure", 5e4);
   cal.finish();
   top.finish();
   return m;

@@ -38,6 +38,8 @@ struct Material {
   // Osmosis driven by each particle's pressure (eq. A.18 as printed) or by
   // the cell's mean pressure (decision D25: keeps the fluid masses equal).
   bool osmosis_cell_mean = false;
+  // Tension the fluid_cohesion pairs carry in a dried cell (Pa; D30).
+  double cohesion_pressure = 5e4;
 };
 
 }  // namespace drycell

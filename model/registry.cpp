@@ -26,6 +26,10 @@ const std::vector<EffectInfo>& effect_registry() {
       {"artificial_stress", {"equation_of_state"},
        "short-range repulsion of fluid pairs in tension (Monaghan 2000), not in the paper (D26)",
        make_artificial_stress, G::Numerics, F::Pair, !E, {}},
+      {"fluid_cohesion", {},
+       "pairs of dried-cell fluid carry a tension, so SPH stays in compression (Tartakovsky & Meakin 2005), not "
+       "in the paper (D30)",
+       make_fluid_cohesion, G::Numerics, F::Pair, !E, {"cohesion_pressure"}},
       {"viscous_force", {"continuity"}, "SPH viscous force (A.11)", make_viscous_force, G::Fluid, F::Pair, !E,
        {"mu", "rho0"}},
       {"wall_stiffness", {}, "neo-Hookean wall elements (A.2, A.3)", make_wall_stiffness, G::Wall, F::Bonded, E,

@@ -178,6 +178,8 @@ inline Scenario scenario(const std::string& effect, std::uint64_t seed) {
     record_fresh_reference(s);  // L'0 = set-up lengths
     for (Cell& c : s.cells) c.x_over_x0 = 0.6;
   }
+  if (effect == "fluid_cohesion")
+    for (Cell& c : s.cells) c.x_over_x0 = 0.6;  // it acts in dried cells only
   if (effect == "wall_wall_repulsion") {
     make_slot(s, 0, 0.8 * x0);
     perturb(s, seed, 0.05 * x0, 0.01);

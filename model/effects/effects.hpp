@@ -7,6 +7,7 @@
 namespace drycell::effects {
 std::unique_ptr<Effect> make_continuity();
 std::unique_ptr<Effect> make_density_diffusion();
+std::unique_ptr<Effect> make_fluid_cohesion();
 std::unique_ptr<Effect> make_equation_of_state();
 std::unique_ptr<Effect> make_pressure_force();
 std::unique_ptr<Effect> make_artificial_stress();
