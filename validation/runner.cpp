@@ -24,6 +24,21 @@ std::string quote(const std::string& s) { return "'" + s + "'"; }
 
 }  // namespace
 
+void set_metadata(CaseRun& r, const Scene& sc, double lowest_state) {
+  r.name = sc.name;
+  r.material = sc.material.name;
+  r.scene = sc.scene_kind;
+  r.planned_states.clear();
+  for (double x : sc.states)
+    if (x >= lowest_state - 1e-9) r.planned_states.push_back(x);
+  r.expected_states = static_cast<int>(r.planned_states.size());
+  r.removed_cells = static_cast<int>(sc.layout.removed.size());
+  r.layout_cells = 0;
+  for (int n : sc.layout.row_counts) r.layout_cells += n;
+  r.per_side = sc.layout.per_side;
+  parse_case_name(r);
+}
+
 std::string input_key(const std::string& case_file, const std::string& material_file, const std::string& program) {
   return files_digest({case_file, material_file, program});
 }
@@ -53,18 +68,7 @@ void run_cases(std::vector<CaseRun>& runs, const RunnerOptions& opt) {
   for (size_t k = 0; k < runs.size(); ++k) {
     CaseRun& r = runs[k];
     const Scene sc = load_scene(opt.root + "/" + r.case_file);  // bad input stops here, with its message
-    r.name = sc.name;
-    r.material = sc.material.name;
-    r.scene = sc.scene_kind;
-    r.planned_states.clear();
-    for (double x : sc.states)
-      if (x >= opt.lowest_state - 1e-9) r.planned_states.push_back(x);
-    r.expected_states = static_cast<int>(r.planned_states.size());
-    r.removed_cells = static_cast<int>(sc.layout.removed.size());
-    r.layout_cells = 0;
-    for (int n : sc.layout.row_counts) r.layout_cells += n;
-    r.per_side = sc.layout.per_side;
-    parse_case_name(r);
+    set_metadata(r, sc, opt.lowest_state);
     r.folder = opt.runs_dir + "/" + sc.name;
     keys[k] = run_key(opt.root + "/" + r.case_file, sc.material_file, opt);
     int cells = 0;

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "io/scene.hpp"
 #include "results.hpp"
 
 namespace drycell::validation {
@@ -18,6 +19,9 @@ struct RunnerOptions {
   bool keep_going = false;  // a case that fails to run (exit >= 2) is reported, not thrown
 };
 
+// What the checks select by (material, scene, pores, layout, resolution,
+// planned states down to lowest_state), from the case's scene.
+void set_metadata(CaseRun& r, const Scene& sc, double lowest_state = 0);
 // Fills runs (name, folder, flags) and runs what is out of date.
 void run_cases(std::vector<CaseRun>& runs, const RunnerOptions& opt);
 // Content hash of the inputs and the program that a run folder depends on.
