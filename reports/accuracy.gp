@@ -1,17 +1,18 @@
-# accuracy.gp - accuracy against cost (accuracy_cost.csv): error in A/A0 (left) and P/P0 (right)
-# against wall time, log-log, one colour per case; Pareto-optimal runs (pareto = 1) filled and
-# joined in order of wall time, dominated runs open. Each point is labelled "resolution dt K".
-# Errors <= 0 cannot be drawn on a log axis and are left out. Plot commands are joined with '.',
-# not sprintf: gnuplot 5.4's sprintf truncates long results when the format holds '%%'.
-#   gnuplot -e "datadir='D'; outdir='O'; rep='reports'" accuracy.gp      -> fig_accuracy_cost.png
+# accuracy.gp - accuracy against cost: error in A/A0 (left) and P/P0 (right) against wall time,
+# log-log, one colour per case; Pareto-optimal runs filled and joined in order of wall time,
+# dominated runs open. Each point is labelled "resolution dt K". Plots datadir/<name>.dat
+# (validation/accuracy/accuracy_figures.cpp): block 0 the series table (pareto, dominated,
+# labels), then one block per series: wall_time_s, |error_A|, |error_P| (NaN where a log axis
+# cannot draw it), label. Plot commands are joined with '.', not sprintf: gnuplot 5.4's sprintf
+# truncates long results when the format holds '%%'.
+#   gnuplot -e "datadir='D'; outdir='O'; rep='reports'; name='fig_accuracy_cost'" accuracy.gp
 reset
 load rep.'/common.gp'
-if (!embedded) { eval pngterm; set output outdir.'/fig_accuracy_cost.png' }
-ac = datadir.'/accuracy_cost.csv'
-pos(v) = v > 0 ? v : NaN
+if (!embedded) { eval pngterm; set output outdir.'/'.name.'.png' }
+F = datadir.'/'.name.'.dat'
+B = 0; eval readseries
 set style line 101 lc rgb "#444444"
 PAL = "#d62728 #1f77b4 #2ca02c #ff7f0e #9467bd #8c564b"
-cases = lst(ac, '', 'case', '')
 set multiplot title "Accuracy against cost (filled and joined: Pareto front; open: dominated)" font ",19"
 set logscale xy
 set xlabel 'wall time per case (s)'
@@ -25,16 +26,16 @@ do for [p = 1:2] {
     set tmargin at screen 0.88; set bmargin at screen 0.10
     set ylabel sprintf('|%s|  (error of %s)', e, (p == 1 ? 'A/A0' : 'P/P0'))
     set title (p == 1 ? 'cell area' : 'cell perimeter') font ",15"
-    cmd = 'plot'; sep = ' '; j = 0
-    do for [c in cases] {
-        j = j + 1; lc = word(PAL, (j - 1) % 6 + 1)
-        cmd = cmd.sep.'"'.sel(ac, 'pareto=1;case='.c, '-v sortby=wall_time_s').'" using (column("wall_time_s")):(pos(abs(column("'.e.'")))) with linespoints pt 7 ps '.gprintf('%.2f', 2*PS).' lw 2.5 lc rgb "'.lc.'" title "'.c.' Pareto"'
+    cmd = 'plot'; sep = ' '
+    do for [i = 1:NS] {
+        k = nth(SK, i); ix = ' F index '.nth(SB, i).' using (column("wall_time_s")):(column("'.e.'"))'
+        lc = word(PAL, (nthi(SS, i) - 1) % 6 + 1)
+        if (k eq 'pareto') { cmd = cmd.sep.ix.' with linespoints pt 7 ps '.gprintf('%.2f', 2*PS).' lw 2.5 lc rgb "'.lc.'" title "'.nth(ST, i).'"' }
+        if (k eq 'dominated') { cmd = cmd.sep.ix.' with points pt 6 ps '.gprintf('%.2f', 1.8*PS).' lw 2 lc rgb "'.lc.'" title "'.nth(ST, i).'"' }
+        if (k eq 'labels') { cmd = cmd.sep.ix.':(strcol("label")) notitle with labels offset char 0.8, char 0.7 left font ",10" tc ls 101' }
         sep = ', '
-        if (cnt(ac, 'pareto!=1;case='.c, '') > 0) {
-            cmd = cmd.sep.'"'.sel(ac, 'pareto!=1;case='.c, '').'" using (column("wall_time_s")):(pos(abs(column("'.e.'")))) with points pt 6 ps '.gprintf('%.2f', 1.8*PS).' lw 2 lc rgb "'.lc.'" title "'.c.' dominated"'
-        }
     }
-    cmd = cmd.sep.'"'.sel(ac, '', '').'" using (column("wall_time_s")):(pos(abs(column("'.e.'")))):(sprintf("%s dt=%s K=%s", strcol("resolution"), strcol("dt_s"), strcol("K_Pa"))) notitle with labels offset char 0.8, char 0.7 left font ",10" tc ls 101'
+    if (NS == 0) { cmd = 'plot NaN notitle' }
     eval cmd
 }
 unset multiplot

@@ -1,14 +1,14 @@
 # readings.gp - the two drying readings side by side (issue 13): A/A0 against the measured X/X0 of
 # the single cells and dense tissues, turgor-controlled (open markers, dashed) and prescribed moisture
 # (filled, solid), with the literature's A/A0 points; apple left, grape right.
-# Data: readings.dat, written by the validation (validation/readings.cpp): five blocks per material
+# Data: datadir/<name>.dat (fig_readings.dat), written by the validation (validation/readings.cpp): five blocks per material
 # (single cell turgor, single cell prescribed, tissue turgor, tissue prescribed, literature), each
 # headed by its title. This script only plots.
-#   gnuplot -e "datadir='D'; outdir='O'; rep='reports'" readings.gp      -> fig_readings.png
+#   gnuplot -e "datadir='D'; outdir='O'; rep='reports'; name='fig_readings'" readings.gp      -> fig_readings.png
 reset
 load rep.'/common.gp'
-if (!embedded) { eval pngterm; set output outdir.'/fig_readings.png' }
-f = datadir.'/readings.dat'
+if (!embedded) { eval pngterm; set output outdir.'/'.name.'.png' }
+f = datadir.'/'.name.'.dat'
 
 set multiplot layout 1,2 title "Two drying readings on measured moisture: cell area A/A0 against the X/X0 the cells hold" font ",19"
 set xrange [-0.02:1.03]; set yrange [0:1.1]

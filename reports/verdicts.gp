@@ -1,10 +1,11 @@
-# verdicts.gp - the verdict matrix (verdict_matrix.csv: case,group,verdict, one row per cell):
+# verdicts.gp - the verdict matrix: datadir/<name>.dat (case,group,verdict, one row per cell,
+# validation/report_data.cpp verdict_matrix_csv):
 # one row per case, one column per check group, each cell coloured by its verdict.
-#   gnuplot -e "datadir='D'; outdir='O'; rep='reports'" verdicts.gp     -> fig_verdict_matrix.png
+#   gnuplot -e "datadir='D'; outdir='O'; rep='reports'; name='fig_verdict_matrix'" verdicts.gp     -> fig_verdict_matrix.png
 reset
 load rep.'/common.gp'
-if (!embedded) { eval pngterm; set output outdir.'/fig_verdict_matrix.png' }
-vm = datadir.'/verdict_matrix.csv'
+if (!embedded) { eval pngterm; set output outdir.'/'.name.'.png' }
+vm = datadir.'/'.name.'.dat'
 # The case and group names in order of first appearance (names hold no spaces).
 addw(L, w) = strstrt(' '.L.' ', ' '.w.' ') ? L : (L eq '' ? w : L.' '.w)
 CASES = ''; GROUPS = ''

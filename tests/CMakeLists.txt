@@ -31,6 +31,7 @@ add_executable(drycell_tests
   test_study_stats.cpp
   test_study_plan.cpp
   test_study_report.cpp
+  test_report_figures.cpp
   test_run_tables.cpp
   test_registry.cpp
 )

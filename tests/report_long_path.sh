@@ -4,8 +4,9 @@
 # Guards against gnuplot command strings being cut short: gnuplot 5.4's sprintf truncates some
 # results when the format holds '%%', depending on the length of the strings it formats, so a
 # report that draws here could fail under CI's checkout path. (The old accuracy.gp failed at 3 of
-# these 6 lengths.) Fails if make_report.sh or gnuplot fails or an expected figure is missing
-# (the fixture has no grape tissue, so that figure is skipped by design).
+# these 6 lengths.) Fails if make_report.sh or gnuplot fails or a figure of the fixture's list
+# (figures.csv) is missing. The fixture is the smoke profile's data folder as drycell-validate
+# writes it (no grape tissue: the C++ lists that figure as skipped).
 set -euo pipefail
 src=$1
 base=$(mktemp -d "${TMPDIR:-/tmp}/drycell_longpath.XXXXXX")
@@ -19,7 +20,7 @@ for len in 9 23 37 51 65 340; do
     if ! bash "$deep/reports/make_report.sh" "$deep/data" "$deep/out" 2> "$base/err" || grep -q 'gnuplot failed' "$base/err"; then
         cat "$base/err" >&2; echo "report_long_path: the report failed under a ${#deep}-character path" >&2; exit 1
     fi
-    for f in fig_accuracy_cost fig_accuracy_convergence fig_stability_map fig_single_cell_metrics fig_tissue_apple_mini_quick_0.60 fig_verdict_matrix validation; do
+    for f in $(tail -n +2 "$src/tests/fixtures/report_data/figures.csv" | cut -d, -f1) validation; do
         ext=png; [ $f = validation ] && ext=pdf
         [ -s "$deep/out/$f.$ext" ] || { ls "$deep/out" >&2; echo "report_long_path: $f.$ext missing under a ${#deep}-character path" >&2; exit 1; }
     done

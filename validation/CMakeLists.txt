@@ -1,12 +1,14 @@
 add_library(drycell_validation STATIC results.cpp reference.cpp checks.cpp runner.cpp report_data.cpp readings.cpp
   checks/verdict.cpp checks/case_set.cpp checks/measures.cpp checks/units.cpp checks/health.cpp checks/literature.cpp
-  checks/claims.cpp)
+  checks/claims.cpp
+  figures/figure_data.cpp figures/series.cpp figures/metrics_figure.cpp figures/sweep_figures.cpp
+  figures/stability_figure.cpp figures/tissue_picture.cpp figures/report_figures.cpp)
 target_include_directories(drycell_validation PUBLIC ${CMAKE_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(drycell_validation PUBLIC drycell_io Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
 # The accuracy-cost study (always built: make validate draws its figure): study
 # files in bench/accuracy/*.toml, cases run through the runner above.
-add_library(drycell_accuracy STATIC accuracy/accuracy_study.cpp)
+add_library(drycell_accuracy STATIC accuracy/accuracy_study.cpp accuracy/accuracy_figures.cpp)
 target_link_libraries(drycell_accuracy PUBLIC drycell_validation)
 add_executable(drycell-accuracy accuracy/main.cpp)
 target_link_libraries(drycell-accuracy PRIVATE drycell_accuracy CLI11::CLI11)
@@ -19,7 +21,7 @@ target_compile_definitions(drycell-validate PRIVATE DRYCELL_SOURCE_DIR="${CMAKE_
 # Studies (docs/studies.md): layout ensembles and parameter axes, local or Slurm engine.
 find_package(nlohmann_json 3 REQUIRED)
 add_library(drycell_study STATIC study/spec.cpp study/layouts.cpp study/text_edit.cpp study/plan.cpp
-  study/stats.cpp study/report.cpp study/slurm.cpp)
+  study/stats.cpp study/report.cpp study/figures.cpp study/slurm.cpp)
 target_link_libraries(drycell_study PUBLIC drycell_validation PRIVATE nlohmann_json::nlohmann_json)
 add_executable(drycell-study study/main.cpp)
 target_link_libraries(drycell-study PRIVATE drycell_study CLI11::CLI11)

@@ -84,6 +84,7 @@ int main(int argc, char** argv) {
     // The accuracy-cost study the profile names (bench/accuracy/*.toml); its
     // runs live in runs/accuracy/<study>, shared with drycell-accuracy.
     std::string accuracy_md;
+    std::vector<Figure> accuracy_figures;
     const std::string data_dir = root + "/reports/out/" + name + "/data";
     if (auto st = t["accuracy"]["study"].value<std::string>()) {
       const auto spec = drycell::accuracy::load_study(root + "/" + *st);
@@ -91,7 +92,7 @@ int main(int argc, char** argv) {
       so.root = root, so.drycell = ro.drycell, so.jobs = jobs;
       so.runs_dir = root + "/runs/accuracy/" + spec.name;
       so.out_dir = data_dir;
-      drycell::accuracy::write_study_tables(spec, drycell::accuracy::run_study(spec, so), data_dir);
+      accuracy_figures = drycell::accuracy::write_study_tables(spec, drycell::accuracy::run_study(spec, so), data_dir);
       std::ifstream in(data_dir + "/accuracy_summary.md");
       accuracy_md.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     }
@@ -104,6 +105,7 @@ int main(int argc, char** argv) {
     rep.profile = name;
     rep.description = desc;
     rep.accuracy_md = accuracy_md;
+    rep.extra_figures = accuracy_figures;
     rep.ref = &ref;
     rep.judged_reading = cfg.judged_reading;
     rep.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <iomanip>
@@ -11,6 +12,7 @@
 #include "io/atomic_file.hpp"
 #include "io/provenance.hpp"
 #include "io/run_folder.hpp"
+#include "figures/report_figures.hpp"
 #include "readings.hpp"
 
 namespace drycell::validation {
@@ -51,84 +53,19 @@ std::string runs_csv(const std::vector<CaseRun>& runs) {
   return o.str();
 }
 
-std::string pictures_csv(const std::vector<CaseRun>& runs) {
-  std::ostringstream o;
-  o << "case,material,variant,x_nominal,xyz\n";
-  for (const auto& r : runs) {
-    if (r.scene != "tissue") continue;
-    for (const auto& s : r.states) {
-      const std::string xyz = r.folder + "/" + state_folder_name(s.x_nominal) + "/final.xyz";
-      if (fs::exists(xyz))
-        o << r.name << "," << r.material << "," << r.variant << "," << std::fixed << std::setprecision(2) << s.x_nominal
-          << "," << fs::absolute(xyz).string() << "\n";
-    }
-  }
-  return o.str();
+// Page 1's line about the runs (profile.txt, line 3).
+std::string runs_line(const std::vector<CaseRun>& runs) {
+  double wall = 0;
+  int reused = 0;
+  for (const auto& r : runs) wall += r.wall_time(), reused += r.reused ? 1 : 0;
+  char t[160];
+  std::snprintf(t, sizeof t, "Runs: %zu cases, %d reused from earlier runs, total wall time %.0f s (%.2f h).",
+                runs.size(), reused, wall, wall / 3600);
+  return t;
 }
 
-// Lowest dryness reached in order with equilibrium and no instability: the
-// sweep stops being trusted at its first failing state.
-struct Reach {
-  double lowest_listed = 1, lowest_ok = 1, first_fail = NAN;
-  std::string why;
-};
-Reach reach_of(const CaseRun& r) {
-  Reach a;
-  for (const auto& s : r.states) a.lowest_listed = std::min(a.lowest_listed, s.x_nominal);
-  bool ok = true;
-  for (const auto& s : r.states) {
-    if (ok && s.equilibrium && s.stop_reason != "unstable") { a.lowest_ok = s.x_nominal; continue; }
-    if (ok) a.first_fail = s.x_nominal, a.why = s.stop_reason + (s.diagnostic.empty() ? "" : ": " + s.diagnostic);
-    ok = false;
-  }
-  return a;
-}
-
-// Tissue sweeps of this profile, plus the dense and 20 % porous tissues of
-// any other profile's run folder on this machine (runs/validation/<other>/),
-// so the quick report also shows what the stability and paper profiles
-// reached. `source` says which.
-std::vector<std::pair<CaseRun, std::string>> stability_runs(const std::vector<CaseRun>& runs, const ReportOptions& opt) {
-  std::vector<std::pair<CaseRun, std::string>> out;
-  for (const auto& r : runs)
-    if (r.scene == "tissue") out.push_back({r, opt.profile});
-  const fs::path all = fs::path(opt.root) / "runs" / "validation";
-  if (!fs::exists(all)) return out;
-  for (const auto& prof : fs::directory_iterator(all)) {
-    if (!prof.is_directory() || prof.path().filename() == opt.profile) continue;
-    for (const auto& c : fs::directory_iterator(prof.path())) {
-      CaseRun r;
-      r.folder = c.path().string();
-      r.name = c.path().filename().string();
-      parse_case_name(r);
-      if ((r.variant != "dense" && r.variant != "porous20") || !fs::exists(r.folder + "/sweep.csv")) continue;
-      try {
-        read_results(r);
-      } catch (const std::exception&) {
-        continue;  // an unfinished folder: nothing to show
-      }
-      if (r.states.empty() || r.states.front().cells < 2) continue;
-      r.material = r.name.substr(0, r.name.find('_'));
-      // A checkpoint in the folder: the sweep is still running (or was stopped).
-      const bool running = fs::exists(r.folder + "/checkpoint.bin");
-      out.push_back({r, prof.path().filename().string() + (running ? " (unfinished)" : "")});
-    }
-  }
-  return out;
-}
-
-std::string stability_csv(const std::vector<std::pair<CaseRun, std::string>>& rs) {
-  std::ostringstream o;
-  o << "case,material,variant,resolution,source_profile,lowest_listed,lowest_reached,first_failure,failure,paper_limit\n";
-  for (const auto& [r, src] : rs) {
-    const Reach a = reach_of(r);
-    o << r.name << "," << r.material << "," << r.variant << "," << r.resolution << "," << src << "," << a.lowest_listed
-      << "," << a.lowest_ok << "," << a.first_fail << "," << clean(a.why) << ",0.3\n";
-  }
-  return o.str();
-}
-
-std::string summary_md(const std::vector<CaseRun>& runs, const std::vector<CheckResult>& cs, const ReportOptions& opt) {
+std::string summary_md(const std::vector<CaseRun>& runs, const std::vector<CheckResult>& cs, const ReportOptions& opt,
+                       const std::vector<std::pair<CaseRun, std::string>>& stability) {
   std::ostringstream o;
   int pass = 0, fail = 0, inc = 0, na = 0, req_fail = 0;
   for (const auto& c : cs) {
@@ -162,7 +99,7 @@ std::string summary_md(const std::vector<CaseRun>& runs, const std::vector<Check
        "profile.\n\n| case | resolution | from profile | lowest listed | lowest reached | first failure |\n"
        "|---|---|---|---|---|---|\n";
   o << std::setprecision(2);
-  for (const auto& [r, src] : stability_runs(runs, opt)) {
+  for (const auto& [r, src] : stability) {
     const Reach a = reach_of(r);
     o << "| " << r.name << " | " << r.resolution << " | " << src << " | " << a.lowest_listed << " | " << a.lowest_ok
       << " | " << (std::isnan(a.first_fail) ? std::string("none") : std::to_string(a.first_fail).substr(0, 4) + " (" + clean(a.why) + ")")
@@ -328,21 +265,18 @@ void write_report_data(const std::vector<CaseRun>& runs, const std::vector<Check
                        const ReportOptions& opt) {
   const std::string data = opt.out_dir + "/data";
   fs::create_directories(data);
+  const Reference none;
+  const Reference& ref = opt.ref ? *opt.ref : none;
+  const auto stability = stability_runs(runs, opt.root, opt.profile);
   atomic_write(data + "/sweeps.csv", sweeps_csv(runs));
   atomic_write(data + "/checks.csv", checks_csv(checks));
   atomic_write(data + "/runs.csv", runs_csv(runs));
-  atomic_write(data + "/pictures.csv", pictures_csv(runs));
-  atomic_write(data + "/stability_map.csv", stability_csv(stability_runs(runs, opt)));
-  atomic_write(data + "/readings.dat", readings_data(runs, opt.ref ? *opt.ref : Reference{}));
-  atomic_write(data + "/profile.txt", opt.profile + "\n" + opt.description + "\n");
-  fs::copy_file(opt.root + "/reference_data/literature_points.csv", data + "/literature_points.csv",
-                fs::copy_options::overwrite_existing);
-  fs::copy_file(opt.root + "/reference_data/literature_trends.csv", data + "/literature_trends.csv",
-                fs::copy_options::overwrite_existing);
+  atomic_write(data + "/profile.txt", opt.profile + "\n" + opt.description + "\n" + runs_line(runs) + "\n");
   atomic_write(data + "/group_verdicts.csv", group_verdicts_csv(checks));
-  atomic_write(data + "/verdict_matrix.csv", verdict_matrix_csv(checks));
-  atomic_write(data + "/findings.txt", findings_txt(runs, checks, opt.ref ? *opt.ref : Reference{}));
-  atomic_write(opt.out_dir + "/summary.md", summary_md(runs, checks, opt));
+  atomic_write(data + "/findings.txt", findings_txt(runs, checks, ref));
+  // The figures: one data file each and the list make_report.sh draws from.
+  write_figures(data, report_figures(runs, verdict_matrix_csv(checks), ref, stability, opt.extra_figures));
+  atomic_write(opt.out_dir + "/summary.md", summary_md(runs, checks, opt, stability));
 }
 
 int make_figures(const ReportOptions& opt) {

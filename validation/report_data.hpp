@@ -1,10 +1,12 @@
 #pragma once
-// Writes what the gnuplot report reads (reports/out/<profile>/data/*.csv) and
-// the text verdict (summary.md), then calls reports/make_report.sh.
+// Writes what the gnuplot report reads (reports/out/<profile>/data/: the
+// tables, one data file per figure and the figure list figures.csv) and the
+// text verdict (summary.md), then calls reports/make_report.sh.
 #include <string>
 #include <vector>
 
 #include "checks.hpp"
+#include "figures/figure_data.hpp"
 #include "results.hpp"
 
 namespace drycell::validation {
@@ -17,6 +19,7 @@ struct ReportOptions {
   std::string accuracy_md;  // the accuracy-cost study's summary section, if the profile ran one
   const Reference* ref = nullptr;  // literature points for the readings figure (none: no points)
   std::string judged_reading = "turgor_controlled";
+  std::vector<Figure> extra_figures;  // the accuracy study's, drawn after the stability map
 };
 
 // data/checks.csv: one row per check, in run_checks order.
@@ -25,7 +28,7 @@ std::string checks_csv(const std::vector<CheckResult>& cs);
 // data/group_verdicts.csv: one row per check group (in check order) with its
 // counts per verdict, whether it is required, and the group's worst verdict.
 std::string group_verdicts_csv(const std::vector<CheckResult>& cs);
-// data/verdict_matrix.csv (case,group,verdict): the worst verdict of each case
+// data/fig_verdict_matrix.dat (case,group,verdict): the worst verdict of each case
 // and group; checks without a case (literature, claims) under one row.
 std::string verdict_matrix_csv(const std::vector<CheckResult>& cs);
 // data/findings.txt: the report's first page in plain sentences with their

@@ -1,4 +1,5 @@
 #include "accuracy_study.hpp"
+#include "accuracy_figures.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -190,8 +191,10 @@ double error(const Variant& v, const Variant& ref, const Metric& m, double x) {
 
 }  // namespace
 
-void write_study_tables(const StudySpec& spec, const std::vector<Variant>& vs, const std::string& out_dir) {
+std::vector<validation::Figure> write_study_tables(const StudySpec& spec, const std::vector<Variant>& vs,
+                                                   const std::string& out_dir) {
   fs::create_directories(out_dir);
+  std::vector<CostPoint> points;  // the figures' rows
   std::ostringstream cost, errs, orders, table, md;
   cost << std::setprecision(6);
   errs << std::setprecision(6);
@@ -232,6 +235,13 @@ void write_study_tables(const StudySpec& spec, const std::vector<Variant>& vs, c
            << (stable ? 1 : 0) << "," << (all_eq ? 1 : 0) << "," << xd;
       for (const auto& m : metrics()) cost << "," << error(v, *ref, m, xd);
       cost << "," << (v.reference ? 1 : 0) << "," << (pareto ? 1 : 0) << "\n";
+      auto err = [&](const std::string& name) {
+        for (const auto& m : metrics())
+          if (m.name == name) return error(v, *ref, m, xd);
+        return double(NAN);
+      };
+      points.push_back({e.key, v.ladder, v.resolution, v.dt_s, v.K_Pa, v.run.wall_time(), err("A"), err("P"),
+                        err("area_um2"), err("pressure"), v.reference, pareto});
       for (const auto& s : ref->run.states)
         for (const auto& m : metrics()) {
           const auto* a = v.run.at(s.x_nominal);
@@ -285,6 +295,15 @@ void write_study_tables(const StudySpec& spec, const std::vector<Variant>& vs, c
   atomic_write(out_dir + "/accuracy_orders.csv", orders.str());
   atomic_write(out_dir + "/accuracy_table.csv", table.str());
   atomic_write(out_dir + "/accuracy_summary.md", md.str());
+  // Both figure files always (reports/accuracy_figures.sh draws both); the
+  // validation report lists only the ones with a point to draw.
+  std::vector<bool> drawable;
+  std::vector<validation::Figure> figs = accuracy_figures(points, drawable), out;
+  for (size_t k = 0; k < figs.size(); ++k) {
+    atomic_write(out_dir + "/" + figs[k].name + ".dat", figs[k].data);
+    if (drawable[k]) out.push_back(figs[k]);
+  }
+  return out;
 }
 
 }  // namespace drycell::accuracy

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "validation/figures/figure_data.hpp"
 #include "validation/results.hpp"
 
 namespace drycell::accuracy {
@@ -49,7 +50,11 @@ struct StudyOptions {
 std::vector<Variant> run_study(const StudySpec& spec, const StudyOptions& opt);
 // Writes OUT/accuracy_cost.csv (one row per run), accuracy_errors.csv (every
 // state and metric), accuracy_orders.csv (observed convergence orders),
-// accuracy_table.csv ("for e error you need ...") and accuracy_summary.md.
-void write_study_tables(const StudySpec& spec, const std::vector<Variant>& v, const std::string& out_dir);
+// accuracy_table.csv ("for e error you need ...") and accuracy_summary.md,
+// and the data of its two figures (fig_accuracy_cost.dat,
+// fig_accuracy_convergence.dat). Returns the figures that have a point to
+// draw, for the validation report's figure list.
+std::vector<validation::Figure> write_study_tables(const StudySpec& spec, const std::vector<Variant>& v,
+                                                   const std::string& out_dir);
 
 }  // namespace drycell::accuracy

@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "figures.hpp"
 #include "io/atomic_file.hpp"
 #include "stats.hpp"
 
@@ -296,6 +297,7 @@ std::vector<Sensitivity> sensitivities(const Plan& plan, const std::vector<CaseR
 void write_report(const Plan& plan, const std::vector<CaseRun>& runs, const std::string& out_dir) {
   fs::create_directories(out_dir);
   // Ensemble curves.
+  std::vector<EnsemblePoint> points;  // the same rows for the figures
   std::ostringstream ens;
   ens << "material,resolution,level,removed,x_nominal,n,x_measured_mean,x_measured_sd";
   const std::vector<Metric> curves = {kA, kP, kPorosity, kPoreA};
@@ -316,11 +318,14 @@ void write_report(const Plan& plan, const std::vector<CaseRun>& runs, const std:
         const Summary sx = summarise(xm);
         ens << mat << "," << res << "," << g.level << "," << g.removed << "," << fmt(x) << "," << sx.n << ","
             << fmt(sx.mean) << "," << fmt(sx.sd);
-        for (const Metric& m : curves) {
-          const Summary s = summarise(values(g, runs, x, m));
+        EnsemblePoint pt{mat, g.level, res, sx.mean, {}, {}, {}};
+        for (size_t c = 0; c < curves.size(); ++c) {
+          const Summary s = summarise(values(g, runs, x, curves[c]));
           ens << "," << fmt(s.mean) << "," << fmt(s.mean - s.half_width) << "," << fmt(s.mean + s.half_width) << ","
               << s.n;
+          pt.mean[c] = s.mean, pt.lo[c] = s.mean - s.half_width, pt.hi[c] = s.mean + s.half_width;
         }
+        points.push_back(pt);
         ens << "\n";
       }
     }
@@ -371,6 +376,9 @@ void write_report(const Plan& plan, const std::vector<CaseRun>& runs, const std:
   if (sens.empty()) md << "No parameter varied.\n";
   atomic_write(out_dir + "/sensitivity.csv", se.str());
   atomic_write(out_dir + "/summary.md", md.str());
+  std::vector<TornadoBar> bars;
+  for (const auto& s : sens) bars.push_back({s.material, s.level, s.parameter, s.output, s.elasticity});
+  validation::write_figures(out_dir, study_figures(points, bars));
 }
 
 }  // namespace drycell::study

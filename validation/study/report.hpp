@@ -53,7 +53,8 @@ std::vector<Sensitivity> sensitivities(const Plan& plan, const std::vector<valid
 // From the values at p0 and its neighbours (NaN where a side is missing).
 double elasticity(double p0, double y0, double p_low, double y_low, double p_high, double y_high, std::string& method);
 
-// Writes OUT/ensemble.csv, claims.csv, sensitivity.csv and summary.md.
+// Writes OUT/ensemble.csv, claims.csv, sensitivity.csv and summary.md, and
+// the figures' data files with their list figures.csv (study/figures.hpp).
 void write_report(const Plan& plan, const std::vector<validation::CaseRun>& runs, const std::string& out_dir);
 
 }  // namespace drycell::study

@@ -1,0 +1,119 @@
+// The stability map (reports/stability.gp): for every tissue sweep the lowest
+// X/X0 reached in order with equilibrium and no instability.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "io/atomic_file.hpp"
+#include "report_figures.hpp"
+#include "series.hpp"
+#include "validation/checks/case_set.hpp"
+#include "validation/runner.hpp"
+
+namespace drycell::validation {
+namespace fs = std::filesystem;
+
+Reach reach_of(const CaseRun& r) {
+  Reach a;
+  for (const auto& s : r.states) a.lowest_listed = std::min(a.lowest_listed, s.x_nominal);
+  bool ok = true;
+  for (const auto& s : r.states) {
+    if (ok && s.equilibrium && s.stop_reason != "unstable") { a.lowest_ok = s.x_nominal; continue; }
+    if (ok) a.first_fail = s.x_nominal, a.why = s.stop_reason + (s.diagnostic.empty() ? "" : ": " + s.diagnostic);
+    ok = false;
+  }
+  return a;
+}
+
+namespace {
+
+// The summary.json that names the folder's case file: the sweep's, or while
+// the sweep still runs (no sweep summary yet) its first state's.
+fs::path summary_of(const fs::path& dir) {
+  if (fs::exists(dir / "summary.json")) return dir / "summary.json";
+  std::vector<fs::path> states;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.is_directory() && fs::exists(e.path() / "summary.json")) states.push_back(e.path() / "summary.json");
+  std::sort(states.begin(), states.end());
+  return states.empty() ? fs::path() : states.front();
+}
+
+// A run folder of another profile, with the metadata of the case file its
+// summary.json names (as the runner fills it); nothing if it cannot be read.
+std::optional<CaseRun> read_folder(const fs::path& dir) {
+  if (!fs::is_directory(dir) || !fs::exists(dir / "sweep.csv")) return std::nullopt;
+  try {
+    const fs::path summary = summary_of(dir);
+    if (summary.empty()) return std::nullopt;
+    const auto j = nlohmann::json::parse(read_file(summary.string()));
+    CaseRun r;
+    r.name = dir.filename().string();
+    r.material = j.value("material", std::string());
+    const std::string case_file = j.value("case_file", std::string());
+    if (!case_file.empty() && fs::exists(case_file)) set_metadata(r, load_scene(case_file));
+    else parse_case_name(r);  // the case file is gone: case_set falls back on the name
+    r.name = dir.filename().string();
+    r.folder = dir.string();
+    read_results(r);
+    if (r.scene.empty() && !r.states.empty()) r.scene = r.states.front().cells >= 2 ? "tissue" : "single_cell";
+    return r;
+  } catch (const std::exception&) {
+    return std::nullopt;  // an unfinished or foreign folder: nothing to show
+  }
+}
+
+}  // namespace
+
+std::vector<std::pair<CaseRun, std::string>> stability_runs(const std::vector<CaseRun>& runs, const std::string& root,
+                                                            const std::string& profile) {
+  std::vector<std::pair<CaseRun, std::string>> out;
+  for (const auto& r : runs)
+    if (r.scene == "tissue") out.push_back({r, profile});
+  const fs::path all = fs::path(root) / "runs" / "validation";
+  if (!fs::exists(all)) return out;
+  std::vector<fs::path> profiles;
+  for (const auto& p : fs::directory_iterator(all))
+    if (p.is_directory() && p.path().filename() != profile) profiles.push_back(p.path());
+  std::sort(profiles.begin(), profiles.end());
+  for (const auto& prof : profiles) {
+    std::vector<CaseRun> theirs;
+    std::vector<fs::path> dirs;
+    for (const auto& c : fs::directory_iterator(prof)) dirs.push_back(c.path());
+    std::sort(dirs.begin(), dirs.end());
+    for (const auto& d : dirs)
+      if (auto r = read_folder(d); r && r->scene == "tissue" && !r->states.empty() && r->states.front().cells >= 2)
+        theirs.push_back(std::move(*r));
+    // Of each material's porosity series: the dense tissues and the most porous level.
+    for (const char* m : {"apple", "grape"}) {
+      const auto series = select(theirs, {m, "tissue", Porosity::Any, true});
+      int most = 0;
+      for (const CaseRun* c : series) most = std::max(most, porosity_rank(*c));
+      for (const CaseRun* c : series) {
+        if (porosity_rank(*c) != 0 && porosity_rank(*c) != most) continue;
+        const bool running = fs::exists(c->folder + "/checkpoint.bin");  // still running, or stopped
+        out.push_back({*c, prof.filename().string() + (running ? " (unfinished)" : "")});
+      }
+    }
+  }
+  return out;
+}
+
+// File: one block, a row per sweep: label (case and profile), material slot,
+// lowest listed, lowest reached, first failure and why, the paper's limit.
+std::optional<Figure> stability_figure(const std::vector<std::pair<CaseRun, std::string>>& rs) {
+  if (rs.empty()) return std::nullopt;
+  Blocks b;
+  b.block("label,case,material,style,resolution,source_profile,lowest_listed,lowest_reached,first_failure,failure,"
+          "paper_limit");
+  for (const auto& [r, src] : rs) {
+    const Reach a = reach_of(r);
+    b.row(r.name + " (" + src + ")", r.name, r.material, material_slot(r.material), r.resolution, src, a.lowest_listed,
+          a.lowest_ok, a.first_fail, a.why, 0.3);
+  }
+  return Figure{"fig_stability_map", "stability.gp", "replica",
+                "Stability map: lowest moisture each tissue sweep reached", b.str()};
+}
+
+}  // namespace drycell::validation
