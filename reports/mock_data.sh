@@ -1,53 +1,19 @@
 #!/usr/bin/env bash
-# mock_data.sh DATADIR - write plausible made-up report inputs (for testing make_report.sh only).
-# Snapshots: uses real final.xyz files from /tmp/sc and /tmp/tis if they exist.
+# mock_data.sh DATADIR - write plausible made-up report inputs (for testing make_report.sh and the
+# .gp scripts only): the tables and text of page 1 and the appendix, and every figure's data file
+# in the layout the C++ writes (validation/figures/*.cpp; reports/README.md), with the figure list.
+# Numbers are generated here; nothing is selected from other files.
 set -euo pipefail
 d=${1:?usage: mock_data.sh DATADIR}
-here=$(cd "$(dirname "$0")" && pwd)
 mkdir -p "$d"
-cp /work/shared/reference/literature_points.csv /work/shared/reference/literature_trends.csv "$d"/ 2>/dev/null || true
-echo "mock (made-up numbers, report test only)" > "$d/profile.txt"
-
-awk 'BEGIN {
-  OFS = ","
-  print "case,material,scene,variant,resolution,x_nominal,x_measured,A,D,P,R,EL,C,iA,iD,iP,iR,iEL,iC,porosity,porosity_norm,pore_A_norm,tissue_A_norm,pressure_Pa,consistency,steps,wall_time_s,equilibrium"
-  ns = split("1.0 0.8 0.6 0.4 0.3", xs, " ")
-  nv = split("dense porous05 porous10 porous15 porous20", vs, " ")
-  for (m = 1; m <= 2; m++) {
-    mat = (m == 1) ? "apple" : "grape"; a0 = (m == 1) ? 0.70 : 0.85
-    for (v = 1; v <= nv; v++) {
-      p = (v - 1) * 0.05
-      for (rr = 1; rr <= 2; rr++) {
-        res = (rr == 1) ? "quick" : "coarse"
-        if (rr == 2 && !(m == 1 && v == 1)) continue      # only apple dense also has coarse
-        cs = mat "_" vs[v] "_" res
-        for (s = 1; s <= ns; s++) {
-          x = xs[s]; dx = 1 - x; a = a0 - 1.2 * p + (rr == 2 ? 0.05 : 0)
-          A = 1 - a * dx; D = sqrt(A); P = 1 - 0.45 * a * dx; R = 1 - 0.06 * dx; EL = 1 + 0.12 * dx; C = 1 - 0.04 * dx
-          if (v == 1) { por = "nan"; pn = "-nan"; pa = "nan"; ta = A }
-          else { por = p * (1 - (0.5 - p) * dx); pn = por / p; pa = 1 - (a + 0.1 - p) * dx; ta = A * (1 - p) + p * pa }
-          print cs, mat, "tissue", vs[v], res, x, x + 0.04 * dx, A, D, P, R, EL, C, A * 0.98 + 0.02, sqrt(A * 0.98 + 0.02), P, R, EL, C, por, pn, pa, ta, 2e5 * x, 0.01 + 0.01 * dx, 40000 + 10000 * s, 30 * s, (s == 5 && v == 3) ? 0 : 1
-        }
-      }
-    }
-    nc = split("fresh x08 x06 x04 x03", cv, " ")
-    for (c = 1; c <= nc; c++) for (rr = 1; rr <= 2; rr++) {
-      res = (rr == 1) ? "coarse" : "quick"
-      if (rr == 2 && m == 2) continue
-      cs = mat "_" cv[c] "_" res
-      print cs, mat, "single_cell", cv[c], res, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 0, 0, 0, 0, "nan", "nan", "nan", "nan", 2e5, 0.01, 68000, 2.2, 1
-      if (c == 1) continue
-      x = substr(cv[c], 2) / 10; dx = 1 - x; xm = 1 - 0.4 * dx - (rr == 2 ? 0.05 : 0); a = (m == 1 ? 0.37 : 0.5) * dx
-      print cs, mat, "single_cell", cv[c], res, x, xm, 1 - a, sqrt(1 - a), 1 - a / 2, 1 - 0.03 * dx, 1 + 0.01 * dx, 1 - 0.001 * dx, 0, 0, 0, 0, 0, 0, "nan", "nan", "nan", "nan", 6e4, 0.016, 58000, 2.1, 1
-    }
-  }
-}' > "$d/sweeps.csv"
-
-# runs.csv: one row per case
-awk -F, 'NR > 1 { n[$1]++; st[$1] += $26; wt[$1] += $27; sc[$1] = $3 }
-  END { print "case,particles,cells,states,steps,wall_time_s,reused"
-        for (c in n) printf "%s,%d,%d,%d,%d,%.1f,%d\n", c, (sc[c] == "tissue" ? 3939 : 101), (sc[c] == "tissue" ? 39 : 1), n[c], st[c], wt[c], (c ~ /coarse/) }' "$d/sweeps.csv" |
-  { read -r h; echo "$h"; sort; } > "$d/runs.csv"
+printf '%s\n' "mock" "made-up numbers, report test only" "Runs: 12 cases, 2 reused from earlier runs, total wall time 1234 s (0.34 h)." > "$d/profile.txt"
+cat > "$d/runs.csv" <<'EOF2'
+case,particles,cells,states,steps,wall_time_s,reused
+apple_dense_quick,3939,39,5/5,300000,150.0,0
+apple_porous10_quick,3800,37,4/5,280000,160.0,0
+apple_x06_coarse,101,1,2/2,58000,4.3,1
+grape_dense_quick,3939,39,5/5,310000,155.0,1
+EOF2
 
 cat > "$d/checks.csv" <<'EOF'
 id,group,check,subject,verdict,measured,expected,tolerance,required,reason
@@ -67,7 +33,7 @@ for i in $(seq 10 34); do
 done >> "$d/checks.csv"
 
 # What the C++ derives from checks.csv (validation/report_data.cpp): verdict per group, the
-# verdict matrix (worst verdict per case and group; checks without a case under one row) and
+# verdict matrix (the figure fig_verdict_matrix's data) (worst verdict per case and group; checks without a case under one row) and
 # the findings sentences. Here from the made-up checks, by the same rules.
 awk -F, 'NR == 1 { print "group,required,checks,pass,fail,inconclusive,not_applicable,verdict" > G
                    print "case,group,verdict" > M; next }
@@ -77,7 +43,7 @@ awk -F, 'NR == 1 { print "group,required,checks,pass,fail,inconclusive,not_appli
   END { for (i = 1; i <= ng; i++) { g = og[i]
           v = n[g, "FAIL"] ? "FAIL" : n[g, "INCONCLUSIVE"] ? "INCONCLUSIVE" : n[g, "PASS"] ? "PASS" : "NOT APPLICABLE"
           print g "," (r[g] + 0) "," t[g] "," (n[g, "PASS"] + 0) "," (n[g, "FAIL"] + 0) "," (n[g, "INCONCLUSIVE"] + 0) "," (n[g, "NOT APPLICABLE"] + 0) "," v > G }
-        for (i = 1; i <= nk; i++) print ok[i] "," w[ok[i]] > M }' G="$d/group_verdicts.csv" M="$d/verdict_matrix.csv" "$d/checks.csv"
+        for (i = 1; i <= nk; i++) print ok[i] "," w[ok[i]] > M }' G="$d/group_verdicts.csv" M="$d/fig_verdict_matrix.dat" "$d/checks.csv"
 cat > "$d/findings.txt" <<'EOF'
 Verdict: FAIL. 34 checks (made-up): the required checks C04 and C08 fail.
 Reproduces the paper: pores shrink during drying (grape; expected < 1): 0.61.
@@ -85,37 +51,167 @@ Does not reproduce the paper: porosity resists shrinkage (apple; expected A_poro
 Drying readings: a made-up sentence long enough to wrap onto a second line of the first page of the report so that the layout of wrapped findings is exercised by the mock data as well as the short ones.
 EOF
 
-# pictures.csv: real snapshots where they exist
-{
-  echo "case,material,variant,x_nominal,xyz"
-  for f in /tmp/sc/*/state_*/final.xyz /tmp/tis/*/state_*/final.xyz; do
-    [ -f "$f" ] || continue
-    c=$(basename "$(dirname "$(dirname "$f")")"); x=$(basename "$(dirname "$f")"); x=${x#state_}
-    case $c in apple_x03*|grape_x03*|apple_dense*) ;; *) continue ;; esac
-    echo "$c,${c%%_*},$(echo "$c" | cut -d_ -f2),$x,$f"
-  done
-  echo "apple_missing_quick,apple,porous20,0.30,/nonexistent/final.xyz"
-} > "$d/pictures.csv"
 
-cat > "$d/accuracy_cost.csv" <<'EOF'
-case,resolution,dt_s,K_Pa,wall_time_s,steps,particles,error_A,error_P,pareto
-apple_x03,coarse,5e-9,2e6,2.1,58000,101,0.080,0.041,1
-apple_x03,coarse,1e-8,2e6,1.2,29000,101,0.120,0.060,1
-apple_x03,quick,5e-9,2e6,9.5,58000,401,0.030,0.020,1
-apple_x03,quick,2.5e-9,2e6,19,116000,401,0.029,0.021,0
-apple_x03,quick,5e-9,8e6,12,70000,401,0.045,0.030,0
-apple_x03,paper,2.5e-9,2e6,120,232000,1601,0.010,0.006,1
-apple_x03,paper,1e-9,2e6,300,580000,1601,0.0105,0.007,0
-EOF
+XS="1.0 0.8 0.6 0.4 0.3"
+# A metrics figure file (metrics_figure.cpp): MATERIAL SHRINK TITLE; tissue variants dense and
+# porous05..20 (porous10 with a state not at equilibrium), a literature source, a digitised curve.
+metrics() {
+  awk -v mat="$1" -v a0="$2" -v title="$3" -v xs="$XS" 'BEGIN {
+    OFS = ","; ns = split(xs, x, " "); nv = split("dense porous05 porous10 porous15 porous20", v, " ")
+    print "title"; print title; print ""; print ""
+    print "panel,quantity,column,label,note"
+    split("A/A0 D/D0 P/P0 R/R0 EL/EL0 C/C0", q, " "); split("A D P R EL C", c, " ")
+    split("area|equivalent diameter|perimeter|roundness|elongation|compactness", l, "|")
+    for (k = 1; k <= 6; k++) print k, q[k], c[k], l[k], (k == 1 ? "mocksource (whole run): decreasing|other (X/X0 > 0.3): steady" : (k == 4 ? "mocksource (whole run): increasing" : "-"))
+    print ""; print ""
+    print "block,kind,title,style,mark,panel"
+    for (i = 1; i <= nv; i++) print i + 2, "tissue", v[i] " (quick)", i, 0, 0
+    print -1, "interior_key", "dashed: interior cells only", 0, 0, 0
+    print -1, "cross_key", "state not at equilibrium", 0, 0, 0
+    print nv + 3, "curve", "mockdigitised Fig7a (digitised)", 1, 0, 0
+    print nv + 4, "literature", "mocksource (experiment)", 1, 0, 0
+    for (i = 1; i <= nv; i++) {
+      print ""; print ""; print "x,A,D,P,R,EL,C,iA,iD,iP,iR,iEL,iC,equilibrium,band"
+      p = (i - 1) * 0.05
+      for (s = ns; s >= 1; s--) {
+        dx = 1 - x[s]; a = a0 - 1.2 * p; A = 1 - a * dx
+        print x[s] + 0.04 * dx, A, sqrt(A), 1 - 0.45 * a * dx, 1 - 0.06 * dx, 1 + 0.12 * dx, 1 - 0.04 * dx, A * 0.98 + 0.02, sqrt(A * 0.98 + 0.02), 1 - 0.45 * a * dx, 1 - 0.06 * dx, 1 + 0.12 * dx, 1 - 0.04 * dx, (s == ns && i == 3) ? 0 : 1, "NaN"
+      }
+    }
+    print ""; print ""; print "x,A,D,P,R,EL,C,iA,iD,iP,iR,iEL,iC,equilibrium,band"
+    print "0.1,0.45,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,1,0.05"
+    print "0.4,0.6,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,1,0.05"
+    print "0.7,0.8,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,1,0.04"
+    print "1,1,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,1,NaN"
+    print ""; print ""; print "x,A,D,P,R,EL,C,iA,iD,iP,iR,iEL,iC,equilibrium,band"
+    print "0.2,0.42,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,1,NaN"
+    print "0.2,NaN,NaN,NaN,1.05,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,1,NaN"
+  }'
+}
+metrics apple 0.70 "Apple tissue: normalised cell metrics against moisture (mock)" > "$d/fig7_apple_tissue_metrics.dat"
+metrics grape 0.85 "Grape tissue: normalised cell metrics against moisture (mock)" > "$d/fig10_grape_tissue_metrics.dat"
 
-cat > "$d/curves.csv" <<'EOF'
-source,figure,material,quantity,x_over_x0,value,band
-mockdigitised,Fig7a,apple,A/A0,1.0,1.0,
-mockdigitised,Fig7a,apple,A/A0,0.7,0.80,0.04
-mockdigitised,Fig7a,apple,A/A0,0.4,0.60,0.05
-mockdigitised,Fig7a,apple,A/A0,0.1,0.45,0.05
-mockdigitised,Fig7b,apple,P/P0,1.0,1.0,
-mockdigitised,Fig7b,apple,P/P0,0.5,0.85,
-mockdigitised,Fig7b,apple,P/P0,0.1,0.75,
-EOF
+# Single cells: one series per material and resolution (kind cell; style material, mark resolution).
+awk -v xs="$XS" 'BEGIN {
+  OFS = ","; ns = split(xs, x, " ")
+  print "title"; print "Single cells (apple and grape): normalised cell metrics against moisture (mock)"; print ""; print ""
+  print "panel,quantity,column,label,note"
+  split("A/A0 D/D0 P/P0 R/R0 EL/EL0 C/C0", q, " "); split("A D P R EL C", c, " ")
+  for (k = 1; k <= 6; k++) print k, q[k], c[k], "metric " k, (k == 1 ? "apple mocksource (whole run): decreasing" : "-")
+  print ""; print ""; print "block,kind,title,style,mark,panel"
+  print 3, "cell", "single apple (coarse)", 1, 1, 0; print 4, "cell", "single apple (quick)", 1, 2, 0; print 5, "cell", "single grape (coarse)", 2, 1, 0
+  for (b = 1; b <= 3; b++) {
+    print ""; print ""; print "x,A,D,P,R,EL,C,iA,iD,iP,iR,iEL,iC,equilibrium,band"
+    for (s = ns; s >= 1; s--) { dx = 1 - x[s]; a = (b == 3 ? 0.5 : 0.37) * dx; print 1 - 0.4 * dx - (b == 2 ? 0.05 : 0), 1 - a, sqrt(1 - a), 1 - a / 2, 1 - 0.03 * dx, 1 + 0.01 * dx, 1 - 0.001 * dx, 0, 0, 0, 0, 0, 0, 1, "NaN" }
+  }
+}' > "$d/fig_single_cell_metrics.dat"
+
+# The two readings: five blocks per material, each headed by its title (readings.cpp).
+awk 'BEGIN {
+  for (m = 1; m <= 2; m++) for (b = 1; b <= 5; b++) {
+    if (m + b > 2) { print ""; print "" }
+    print "\"" (m == 1 ? "apple" : "grape") " series " b "\",x_measured,A_over_A0,P_over_P0,x_nominal"
+    if (b == 5) { print "x,0.2,0.42,NaN,0.2"; continue }
+    for (x = 1; x >= 0.29; x -= 0.35) { xm = (b % 2) ? x + 0.3 * (1 - x) : x; print "x," xm "," 1 - 0.6 * (1 - xm) "," 1 - 0.3 * (1 - xm) "," x }
+  }
+}' > "$d/fig_readings.dat"
+
+# Porosity (paper Fig. 12): four panels, porous variants per panel.
+awk -v xs="$XS" 'BEGIN {
+  OFS = ","; ns = split(xs, x, " ")
+  print "panel,material,column,note"
+  print 1, "apple", "porosity_norm", "experiment mocksource: total porosity increasing|experiment other: total porosity steady"
+  print 2, "grape", "porosity_norm", "-"; print 3, "apple", "pore_A_norm", "-"; print 4, "grape", "pore_A_norm", "-"
+  print ""; print ""; print "block,kind,title,style,mark,panel"
+  n = 0
+  for (p = 1; p <= 4; p++) for (v = 2; v <= 5; v++) print ++n + 1, "tissue", "porous" sprintf("%02d", 5 * (v - 1)) " (quick)", v, 0, p
+  for (p = 1; p <= 4; p++) for (v = 2; v <= 5; v++) {
+    print ""; print ""; print "x_measured,value"; q = (v - 1) * 0.05
+    for (s = ns; s >= 1; s--) { dx = 1 - x[s]; print x[s] + 0.04 * dx, (p <= 2 ? 1 - (0.5 - q) * dx : 1 - (0.8 - q) * dx) }
+  }
+}' > "$d/fig12_porosity.dat"
+
+# Measured against nominal moisture: two panels, a case a series.
+awk -v xs="$XS" 'BEGIN {
+  OFS = ","; ns = split(xs, x, " ")
+  print "block,kind,title,style,mark,panel"
+  split("apple_x06_coarse grape_x06_coarse apple_dense_quick apple_porous10_quick grape_dense_quick", c, " ")
+  for (i = 1; i <= 5; i++) print i, "case", c[i], (i <= 2 ? i : i - 2), 0, (i <= 2 ? 1 : 2)
+  for (i = 1; i <= 5; i++) { print ""; print ""; print "x_nominal,x_measured"
+    for (s = ns; s >= 1; s--) print x[s], x[s] + (i <= 2 ? 0.3 : 0.04) * (1 - x[s]) }
+}' > "$d/fig_measured_moisture.dat"
+
+# A tissue picture: seven hexagonal cells (walls closed per cell) with fluid dots inside.
+awk 'BEGIN {
+  OFS = ","; pi = atan2(0, -1); nc = 7; cx[1] = 0; cy[1] = 0
+  for (k = 2; k <= nc; k++) { cx[k] = 173.2 * cos(pi / 6 + (k - 2) * pi / 3); cy[k] = 173.2 * sin(pi / 6 + (k - 2) * pi / 3) }
+  print "title,fluid_points"; print "mock_hexagons   X/X0 = 0.60   (7 cells: 84 wall + 343 fluid particles),343"
+  print ""; print ""; print "x_um,y_um"
+  for (k = 1; k <= nc; k++) for (i = -3; i <= 3; i++) for (j = -3; j <= 3; j++) print cx[k] + 20 * i + 10 * j, cy[k] + 17.3 * j
+  print ""; print ""; print "x_um,y_um"
+  for (k = 1; k <= nc; k++) { if (k > 1) print ""
+    for (i = 0; i <= 12; i++) { a = (i % 12) * pi / 6; print cx[k] + 95 * cos(a), cy[k] + 95 * sin(a) } }
+}' > "$d/fig_tissue_mock_hexagons_0.60.dat"
+
+cat > "$d/fig_stability_map.dat" <<'EOF2'
+label,case,material,style,resolution,source_profile,lowest_listed,lowest_reached,first_failure,failure,paper_limit
+apple_dense_quick (mock),apple_dense_quick,apple,1,quick,mock,0.3,0.3,NaN,-,0.3
+apple_porous20_quick (mock),apple_porous20_quick,apple,1,quick,mock,0.3,0.4,0.3,max_time,0.3
+grape_dense_paper (stability (unfinished)),grape_dense_paper,grape,2,paper,stability (unfinished),0.1,0.6,0.4,unstable: wall stretch,0.3
+EOF2
+
+cat > "$d/fig_accuracy_cost.dat" <<'EOF2'
+block,kind,title,style,mark,panel
+1,pareto,apple_x03 Pareto,1,0,0
+2,dominated,apple_x03 dominated,1,0,0
+3,labels,-,0,0,0
+
+
+wall_time_s,error_A,error_P,label
+1.2,0.12,0.06,4 dt=1e-08 K=2e+06
+2.1,0.08,0.041,4 dt=5e-09 K=2e+06
+9.5,0.03,0.02,6 dt=5e-09 K=2e+06
+120,0.01,0.006,12 dt=2.5e-09 K=2e+06
+
+
+wall_time_s,error_A,error_P,label
+12,0.045,0.03,6 dt=5e-09 K=8e+06
+19,0.029,0.021,6 dt=2.5e-09 K=2e+06
+
+
+wall_time_s,error_A,error_P,label
+1.2,0.12,0.06,4 dt=1e-08 K=2e+06
+2.1,0.08,0.041,4 dt=5e-09 K=2e+06
+9.5,0.03,0.02,6 dt=5e-09 K=2e+06
+120,0.01,0.006,12 dt=2.5e-09 K=2e+06
+12,0.045,0.03,6 dt=5e-09 K=8e+06
+19,0.029,0.021,6 dt=2.5e-09 K=2e+06
+300,NaN,NaN,24 dt=1e-09 K=2e+06
+EOF2
+cat > "$d/fig_accuracy_convergence.dat" <<'EOF2'
+block,kind,title,style,mark,panel
+1,scene,apple_x03,1,0,0
+
+
+resolution,error_A,error_area_um2,error_pressure
+4,0.12,0.2,0.01
+6,0.03,0.06,0.004
+12,0.01,0.015,0.001
+EOF2
+
+cat > "$d/figures.csv" <<'EOF2'
+name,script,section,title
+fig7_apple_tissue_metrics,metrics.gp,replica,Apple tissue: normalised cell metrics against moisture (paper Fig. 7)
+fig10_grape_tissue_metrics,metrics.gp,replica,Grape tissue: normalised cell metrics against moisture (paper Fig. 10)
+fig_readings,readings.gp,replica,The two drying readings: A/A0 against measured moisture, with the literature
+fig12_porosity,porosity.gp,replica,Porosity and pore area against moisture (paper Fig. 12)
+fig_single_cell_metrics,metrics.gp,replica,Single cells: normalised cell metrics against moisture
+fig_measured_moisture,moisture.gp,replica,Measured against nominal moisture
+fig_tissue_mock_hexagons_0.60,tissue.gp,replica,Tissue picture: mock_hexagons at X/X0 = 0.60
+fig_stability_map,stability.gp,replica,Stability map: lowest moisture each tissue sweep reached
+fig_accuracy_cost,accuracy.gp,replica,Accuracy against cost (wall time)
+fig_accuracy_convergence,convergence.gp,replica,Convergence with resolution
+fig_verdict_matrix,verdicts.gp,summary,Verdict matrix: case by check group
+EOF2
+echo "fig_tissue_apple_missing_quick_0.30: no snapshot (made-up skip)" > "$d/figures_skipped.txt"
 echo "mock data written to $d" >&2
