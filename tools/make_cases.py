@@ -201,13 +201,16 @@ PRESCRIBED_NOTE = """# The paper's protocol (prescribed moisture, D10): each dri
 # fluid mass of its X/X0; osmosis runs in the fresh state only. The library's
 # other cases use the turgor-controlled reading; these run beside them so
 # the report shows both readings on the same measured-X/X0 axes (issue 13).
+# fluid_cohesion (D30) keeps the fluid of a cell that has lost its turgor in
+# compression, where SPH is stable: without it the fluid pairs up below
+# X/X0 = 0.6 and the tissues stop at 0.4 (docs/consistency.md).
 """
 DRIED_LISTS = 'fresh_only = ["osmotic_mass_transfer"]\ndried_only = ["moisture_removal"]\n'
 
 
 def prescribed():
     """The paper's prescribed-moisture reading of a single cell and the dense tissue, quick resolution."""
-    base = [e for e in SINGLE_EFFECTS if e != "osmotic_mass_transfer"]
+    base = [e for e in SINGLE_EFFECTS if e != "osmotic_mass_transfer"] + ["fluid_cohesion"]
     for mat in ("apple", "grape"):
         r = RES["quick"]
         name = f"{mat}_prescribed_quick"
