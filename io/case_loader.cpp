@@ -209,6 +209,19 @@ Scene load_scene(const std::string& case_path, const LoadOptions& opt) {
   sc.run.snapshot_interval = r.integer("snapshot_interval", 0, 0, kMaxSteps);
   sc.run.checkpoint_interval = r.integer("checkpoint_interval", 0, 0, kMaxSteps);
   if (r.present("relaxation_time")) sc.relaxation_time = r.positive("relaxation_time");
+  // How each state is brought to its equilibrium (docs/time-to-solution.md).
+  sc.fast_settle = r.choice("settle", {"dynamics", "fast"}, std::string("dynamics")) == "fast";
+  if (r.present("fast")) {
+    Section fs = r.sub("fast", true);
+    require(sc.fast_settle, r, "fast", "only with settle = \"fast\"");
+    sc.fast.viscosity_factor = fs.positive("viscosity_factor", sc.fast.viscosity_factor);
+    require(sc.fast.viscosity_factor <= 1, fs, "viscosity_factor", "must be in (0, 1]: it lowers the viscosity");
+    sc.fast.osmosis_factor = fs.positive("osmosis_factor", sc.fast.osmosis_factor);
+    require(sc.fast.osmosis_factor >= 1 && sc.fast.osmosis_factor <= 100, fs, "osmosis_factor", "must be in [1, 100]");
+    sc.fast.wall_inertia = fs.positive("wall_inertia", sc.fast.wall_inertia);
+    require(sc.fast.wall_inertia >= 1 && sc.fast.wall_inertia <= 1000, fs, "wall_inertia", "must be in [1, 1000]");
+    fs.finish();
+  }
   Section e = r.sub("equilibrium", false);
   sc.run.eq.window = e.positive("window", sc.run.eq.window);
   sc.run.eq.windows = static_cast<int>(e.integer("windows", sc.run.eq.windows, 1, kMaxWindows));

@@ -63,6 +63,13 @@ std::string state_summary(const Scene& sc, const State& s, const StateRecord& re
   j.field("x_over_x0_nominal", r.x_nominal);
   if (!r.diag.unstable) j.field("x_over_x0_measured", rec.all.x_measured);
   j.field("reading", sc.drying.reading == DryingReading::TurgorControlled ? "turgor_controlled" : "prescribed_moisture");
+  j.field("settle", sc.fast_settle ? "fast" : "dynamics");
+  if (sc.fast_settle)
+    j.begin_object("fast_settle")
+        .field("viscosity_factor", sc.fast.viscosity_factor)
+        .field("osmosis_factor", sc.fast.osmosis_factor)
+        .field("wall_inertia", sc.fast.wall_inertia)
+        .end_object();
   j.field("steps", r.steps).field("simulated_time_s", r.sim_time).field("wall_time_s", r.wall_time);
   j.field("threads", omp_get_max_threads()).field("git_revision", git_revision());
   j.field("equilibrium", r.equilibrium).field("stop_reason", r.stop_reason);

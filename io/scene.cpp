@@ -18,6 +18,17 @@ SweepPlan sweep_plan(const Scene& sc) {
 State scene_start_state(const Scene& sc) {
   State s = build_state(sc.material, sc.layout);
   s.c.relaxation_time = sc.relaxation_time;
+  if (sc.fast_settle) {
+    s.c.viscosity_scale = sc.fast.viscosity_factor;
+    s.c.osmosis_scale = sc.fast.osmosis_factor;
+    s.c.wall_inertia = sc.fast.wall_inertia;
+    // Heavier walls: the stiff wall springs' time-step limits grow as the
+    // square root; wall_drying scales from wall_mass_fresh, so it keeps this.
+    for (Cell& c : s.cells) {
+      c.wall_mass_fresh *= sc.fast.wall_inertia;
+      for (int e = 0; e < c.wall_count; ++e) s.p.mass[c.wall_begin + e] *= sc.fast.wall_inertia;
+    }
+  }
   update_cell_geometry(s);
   return s;
 }

@@ -26,6 +26,15 @@ struct Scene {
   bool stop_on_failure = true;
   RunControl run;
   double relaxation_time = 0;  // [run] relaxation_time, for relaxation_damping
+  // [run] settle: "dynamics" integrates physical time to each equilibrium;
+  // "fast" takes a quicker path to the same end points ([run.fast],
+  // docs/time-to-solution.md).
+  bool fast_settle = false;
+  struct FastSettle {
+    double viscosity_factor = 0.1;  // mu while settling (static equilibria do not depend on mu)
+    double osmosis_factor = 2;      // L_p likewise (osmosis settles where P = -Pi whatever L_p)
+    double wall_inertia = 5;        // wall particles' inertia (no force depends on it)
+  } fast;
   std::vector<std::string> effects_fresh;  // composed for X/X0 = 1
   std::vector<std::string> effects_dried;  // composed for X/X0 < 1
   SizeEstimate size;                       // what a run will cost (io/size_estimate.hpp)

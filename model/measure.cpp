@@ -167,6 +167,7 @@ SystemMetrics measure(const State& s, const Neighbours& nb, bool with_consistenc
     m += s.p.mass[i];
     (s.p.is_fluid(i) ? out.fluid_mass : out.wall_mass) += s.p.mass[i];
   }
+  out.wall_mass /= s.c.wall_inertia;  // the physical mass: settle "fast" scales the inertia only
   out.v_rms = std::sqrt(v2m / m);
   auto poly_of = [&](const std::vector<int>& idx) {
     std::vector<Eigen::Vector2d> pts(idx.size());

@@ -34,6 +34,7 @@ add_executable(drycell_tests
   test_report_figures.cpp
   test_run_tables.cpp
   test_registry.cpp
+  test_settle.cpp
 )
 target_link_libraries(drycell_tests PRIVATE drycell_driver drycell_validation drycell_accuracy drycell_study GTest::gtest_main)
 target_compile_definitions(drycell_tests PRIVATE
@@ -50,12 +51,12 @@ if(DRYCELL_SANITIZE)
 else()
   set(DRYCELL_TEST_TIMEOUT 120)
 endif()
-# The two longest stability runs (a porous grape tissue and a prescribed-
-# moisture cell driven far, ~half a minute each in Release) are labelled
-# no_sanitize: `make sanitize` leaves them out. They run the same step loop,
+# The longest runs (a porous grape tissue and a prescribed-moisture cell
+# driven far, ~half a minute each in Release; a seven-cell tissue settled
+# twice, ~1 minute) are labelled no_sanitize: `make sanitize` leaves them out. They run the same step loop,
 # effects and guard the shorter tests run under the sanitizers, only for
 # longer, and would add most of the sanitizer run's time.
-set(DRYCELL_LONG_TESTS "HardCases.GrapePorousTissueDrivenToATenth:HardCases.PrescribedMoistureNeedsTheHalfStepDensity")
+set(DRYCELL_LONG_TESTS "HardCases.GrapePorousTissueDrivenToATenth:HardCases.PrescribedMoistureNeedsTheHalfStepDensity:FastSettle.TissueReachesTheDynamicsEquilibrium")
 gtest_discover_tests(drycell_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   DISCOVERY_TIMEOUT 30

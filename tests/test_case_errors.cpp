@@ -149,6 +149,32 @@ TEST_F(CaseErrors, NegativeTimeStep) {
   expect_error(error_of(p), p, "run.dt", "positive");
 }
 
+// [run] settle (docs/time-to-solution.md): a mode name, and [run.fast] only
+// where it applies, each factor within its range.
+TEST_F(CaseErrors, UnknownSettleMode) {
+  const fs::path p = write_case(edit(case_, "[run]\n", "[run]\nsettle = \"quick\"\n"));
+  expect_error(error_of(p), p, "run.settle", "one of: dynamics, fast");
+}
+
+TEST_F(CaseErrors, FastTableWithoutFastSettle) {
+  const fs::path p = write_case(edit(case_, "[run.equilibrium]\n", "[run.fast]\nwall_inertia = 5\n\n[run.equilibrium]\n"));
+  expect_error(error_of(p), p, "run.fast", "only with settle");
+}
+
+TEST_F(CaseErrors, FastFactorOutOfRange) {
+  const std::string fast = edit(case_, "[run]\n", "[run]\nsettle = \"fast\"\n");
+  const fs::path p = write_case(edit(fast, "[run.equilibrium]\n", "[run.fast]\nviscosity_factor = 2\n\n[run.equilibrium]\n"));
+  expect_error(error_of(p), p, "run.fast.viscosity_factor", "(0, 1]");
+  const fs::path q = write_case(edit(fast, "[run.equilibrium]\n", "[run.fast]\nwall_inertia = 0.5\n\n[run.equilibrium]\n"));
+  expect_error(error_of(q), q, "run.fast.wall_inertia", "[1, 1000]");
+}
+
+TEST_F(CaseErrors, FastUnknownKey) {
+  const std::string fast = edit(case_, "[run]\n", "[run]\nsettle = \"fast\"\n");
+  const fs::path p = write_case(edit(fast, "[run.equilibrium]\n", "[run.fast]\nwal_inertia = 5\n\n[run.equilibrium]\n"));
+  expect_error(error_of(p), p, "run.fast.wal_inertia", "unknown key");
+}
+
 TEST_F(CaseErrors, UnknownMaterialFile) {
   const fs::path p = write_case(edit(case_, "../materials/apple.toml", "../materials/quince.toml"));
   expect_error(error_of(p), p, "case.material", "quince.toml");

@@ -23,7 +23,7 @@ class OsmoticMassTransfer final : public Effect {
 #pragma omp parallel for schedule(static) if (nc > kOmpCells)
     for (int ci = 0; ci < nc; ++ci) {
       const Cell& c = s.cells[ci];
-      const double k = cylinder_surface(c) * s.mat.L_p / c.fluid_count;
+      const double k = cylinder_surface(c) * (s.mat.L_p * s.c.osmosis_scale) / c.fluid_count;
       double P_cell = 0;
       if (s.mat.osmosis_cell_mean) {
         for (int i = c.fluid_begin; i < c.fluid_begin + c.fluid_count; ++i) P_cell += p.pressure[i];
@@ -42,7 +42,7 @@ class OsmoticMassTransfer final : public Effect {
   double dt_limit(const State& s) const override {
     double lim = std::numeric_limits<double>::infinity();
     for (const Cell& c : s.cells) {
-      const double rate = cylinder_surface(c) * s.mat.L_p * 7.0 * s.mat.K / (c.area * c.Z);
+      const double rate = cylinder_surface(c) * (s.mat.L_p * s.c.osmosis_scale) * 7.0 * s.mat.K / (c.area * c.Z);
       lim = std::min(lim, 1.0 / rate);
     }
     return lim;

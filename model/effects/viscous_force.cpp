@@ -16,7 +16,7 @@ class ViscousForce final : public Effect {
   }
   void apply(State& s, const Neighbours& nb, double) override {
     auto& p = s.p;
-    const double mu2 = 2.0 * s.mat.mu;  // uniform viscosity: mu_i + mu_j
+    const double mu2 = 2.0 * s.mat.mu * s.c.viscosity_scale;  // uniform viscosity: mu_i + mu_j
     const int n = p.size();
     // 1/rho once per particle, not once per pair.
     inv_rho_.resize(n);
@@ -37,7 +37,7 @@ class ViscousForce final : public Effect {
     }
   }
   // Viscous diffusion limit 0.125 h^2 rho / mu.
-  double dt_limit(const State& s) const override { return 0.125 * s.h * s.h * s.mat.rho0 / s.mat.mu; }
+  double dt_limit(const State& s) const override { return 0.125 * s.h * s.h * s.mat.rho0 / (s.mat.mu * s.c.viscosity_scale); }
 
  private:
   std::vector<double> inv_rho_;
