@@ -32,6 +32,7 @@ add_executable(drycell_tests
   test_study_plan.cpp
   test_study_report.cpp
   test_report_figures.cpp
+  test_report_pages.cpp
   test_run_tables.cpp
   test_registry.cpp
 )

@@ -14,6 +14,7 @@
 #include "io/run_folder.hpp"
 #include "figures/report_figures.hpp"
 #include "readings.hpp"
+#include "report_pages.hpp"
 
 namespace drycell::validation {
 namespace fs = std::filesystem;
@@ -42,18 +43,43 @@ std::string sweeps_csv(const std::vector<CaseRun>& runs) {
   return o.str();
 }
 
-std::string runs_csv(const std::vector<CaseRun>& runs) {
-  std::ostringstream o;
-  o << std::setprecision(6);
-  o << "case,particles,cells,states,steps,wall_time_s,reused\n";
-  for (const auto& r : runs)
-    o << r.name << "," << (r.states.empty() ? 0 : r.states.front().particles) << ","
-      << (r.states.empty() ? 0 : r.states.front().cells) << "," << r.states.size() << "/" << r.expected_states << ","
-      << r.steps() << "," << r.wall_time() << "," << (r.reused ? 1 : 0) << "\n";
-  return o.str();
+// runs.csv's columns and rows as text: the file and the appendix page show the same cells.
+std::vector<std::string> runs_header() {
+  return {"case", "particles", "cells", "states", "steps", "wall_time_s", "reused"};
+}
+std::vector<std::vector<std::string>> runs_rows(const std::vector<CaseRun>& runs) {
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& r : runs) {
+    std::ostringstream wall;
+    wall << std::setprecision(6) << r.wall_time();
+    rows.push_back({r.name, std::to_string(r.states.empty() ? 0 : r.states.front().particles),
+                    std::to_string(r.states.empty() ? 0 : r.states.front().cells),
+                    std::to_string(r.states.size()) + "/" + std::to_string(r.expected_states),
+                    std::to_string(r.steps()), wall.str(), r.reused ? "1" : "0"});
+  }
+  return rows;
 }
 
-// Page 1's line about the runs (profile.txt, line 3).
+std::string csv_line(const std::vector<std::string>& cells) {
+  std::string o;
+  for (const auto& c : cells) o += (o.empty() ? "" : ",") + c;
+  return o + "\n";
+}
+
+std::string runs_csv(const std::vector<CaseRun>& runs) {
+  std::string o = csv_line(runs_header());
+  for (const auto& r : runs_rows(runs)) o += csv_line(r);
+  return o;
+}
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  char date[64];
+  std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+  return date;
+}
+
+// Page 1's line about the runs.
 std::string runs_line(const std::vector<CaseRun>& runs) {
   double wall = 0;
   int reused = 0;
@@ -74,11 +100,8 @@ std::string summary_md(const std::vector<CaseRun>& runs, const std::vector<Check
     else if (c.verdict == Verdict::Inconclusive) ++inc;
     else ++na;
   }
-  std::time_t now = std::time(nullptr);
-  char date[64];
-  std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
   o << "# DryCell validation: profile `" << opt.profile << "`\n\n" << opt.description << "\n\n";
-  o << "Made " << date << " by git revision " << git_revision() << " in " << std::fixed << std::setprecision(0)
+  o << "Made " << utc_now() << " by git revision " << git_revision() << " in " << std::fixed << std::setprecision(0)
     << opt.wall_time << " s. Figures: `validation.pdf` and the PNGs beside this file.\n\n";
   o << "**Verdict: " << (req_fail ? "FAIL" : "PASS") << "** - " << pass << " PASS, " << fail << " FAIL (" << req_fail
     << " of them required), " << inc << " INCONCLUSIVE (a difference within the runs' own noise), " << na
@@ -145,31 +168,37 @@ std::string cut(std::string t, std::size_t n) {
   return t.size() <= n ? t : t.substr(0, n - 3) + "...";
 }
 
+// The verdict by check group, groups in check order.
+std::vector<GroupVerdict> group_verdicts(const std::vector<CheckResult>& cs) {
+  std::vector<GroupVerdict> gs;
+  for (const auto& c : cs) {
+    auto it = std::find_if(gs.begin(), gs.end(), [&](const GroupVerdict& g) { return g.group == c.group; });
+    if (it == gs.end()) {
+      gs.emplace_back().group = c.group;
+      it = gs.end() - 1;
+    }
+    it->required = it->required || c.required;
+    ++it->checks;
+    switch (c.verdict.kind()) {
+      case Verdict::Pass: ++it->pass; break;
+      case Verdict::Fail: ++it->fail; break;
+      case Verdict::Inconclusive: ++it->inconclusive; break;
+      default: ++it->not_applicable;
+    }
+  }
+  for (auto& g : gs)
+    g.verdict = g.fail ? "FAIL" : g.inconclusive ? "INCONCLUSIVE" : g.pass ? "PASS" : "NOT APPLICABLE";
+  return gs;
+}
+
 }  // namespace
 
 std::string group_verdicts_csv(const std::vector<CheckResult>& cs) {
-  struct G {
-    std::string name;
-    bool required = false;
-    int n[4] = {0, 0, 0, 0};
-  };
-  std::vector<G> gs;
-  for (const auto& c : cs) {
-    auto it = std::find_if(gs.begin(), gs.end(), [&](const G& g) { return g.name == c.group; });
-    if (it == gs.end()) gs.push_back({c.group, c.required, {0, 0, 0, 0}}), it = gs.end() - 1;
-    it->required = it->required || c.required;
-    ++it->n[c.verdict.kind()];
-  }
   std::ostringstream o;
   o << "group,required,checks,pass,fail,inconclusive,not_applicable,verdict\n";
-  for (const auto& g : gs) {
-    const int total = g.n[0] + g.n[1] + g.n[2] + g.n[3];
-    const char* v = g.n[Verdict::Fail] ? "FAIL" : g.n[Verdict::Inconclusive] ? "INCONCLUSIVE"
-                    : g.n[Verdict::Pass] ? "PASS" : "NOT APPLICABLE";
-    o << g.name << "," << (g.required ? 1 : 0) << "," << total << "," << g.n[Verdict::Pass] << ","
-      << g.n[Verdict::Fail] << "," << g.n[Verdict::Inconclusive] << "," << g.n[Verdict::NotApplicable] << "," << v
-      << "\n";
-  }
+  for (const auto& g : group_verdicts(cs))
+    o << g.group << "," << (g.required ? 1 : 0) << "," << g.checks << "," << g.pass << "," << g.fail << ","
+      << g.inconclusive << "," << g.not_applicable << "," << g.verdict << "\n";
   return o.str();
 }
 
@@ -261,6 +290,25 @@ std::string findings_txt(const std::vector<CaseRun>& runs, const std::vector<Che
   return o.str();
 }
 
+namespace {
+
+PagesInput pages_input(const std::vector<CaseRun>& runs, const std::vector<CheckResult>& checks,
+                       const ReportOptions& opt, const FigureSet& figures, const std::string& findings) {
+  PagesInput in;
+  in.root = opt.root, in.out_dir = opt.out_dir, in.data_dir = opt.out_dir + "/data";
+  in.profile = opt.profile, in.description = opt.description, in.runs_line = runs_line(runs);
+  in.made = utc_now() + " by git revision " + git_revision();
+  in.groups = group_verdicts(checks);
+  std::istringstream f(findings);
+  for (std::string l; std::getline(f, l);) in.findings.push_back(l);
+  in.checks = checks;
+  in.runs_header = runs_header(), in.runs_rows = runs_rows(runs);
+  in.figures = figures.figures, in.skipped = figures.skipped;
+  return in;
+}
+
+}  // namespace
+
 void write_report_data(const std::vector<CaseRun>& runs, const std::vector<CheckResult>& checks,
                        const ReportOptions& opt) {
   const std::string data = opt.out_dir + "/data";
@@ -273,9 +321,13 @@ void write_report_data(const std::vector<CaseRun>& runs, const std::vector<Check
   atomic_write(data + "/runs.csv", runs_csv(runs));
   atomic_write(data + "/profile.txt", opt.profile + "\n" + opt.description + "\n" + runs_line(runs) + "\n");
   atomic_write(data + "/group_verdicts.csv", group_verdicts_csv(checks));
-  atomic_write(data + "/findings.txt", findings_txt(runs, checks, ref));
-  // The figures: one data file each and the list make_report.sh draws from.
-  write_figures(data, report_figures(runs, verdict_matrix_csv(checks), ref, stability, opt.extra_figures));
+  const std::string findings = findings_txt(runs, checks, ref);
+  atomic_write(data + "/findings.txt", findings);
+  // The figures: one data file each and their list; then the text pages and
+  // the PDF's page list (pages.csv), the only list make_report.sh reads.
+  const FigureSet figures = report_figures(runs, verdict_matrix_csv(checks), ref, stability, opt.extra_figures);
+  write_figures(data, figures);
+  write_pages(data, report_pages(pages_input(runs, checks, opt, figures, findings)));
   atomic_write(opt.out_dir + "/summary.md", summary_md(runs, checks, opt, stability));
 }
 
