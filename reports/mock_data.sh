@@ -1,20 +1,13 @@
 #!/usr/bin/env bash
 # mock_data.sh DATADIR - write plausible made-up report inputs (for testing make_report.sh and the
-# .gp scripts only): the tables and text of page 1 and the appendix, and every figure's data file
-# in the layout the C++ writes (validation/figures/*.cpp; reports/README.md), with the figure list.
-# Numbers are generated here; nothing is selected from other files.
+# .gp scripts only): every figure's data file in the layout the C++ writes (validation/figures/*.cpp;
+# reports/README.md) with the figure list, one text page in the layout validation/report_pages.cpp
+# writes, and the page list pages.csv. Numbers are generated here; nothing is selected from other files.
 set -euo pipefail
 d=${1:?usage: mock_data.sh DATADIR}
 mkdir -p "$d"
-printf '%s\n' "mock" "made-up numbers, report test only" "Runs: 12 cases, 2 reused from earlier runs, total wall time 1234 s (0.34 h)." > "$d/profile.txt"
-cat > "$d/runs.csv" <<'EOF2'
-case,particles,cells,states,steps,wall_time_s,reused
-apple_dense_quick,3939,39,5/5,300000,150.0,0
-apple_porous10_quick,3800,37,4/5,280000,160.0,0
-apple_x06_coarse,101,1,2/2,58000,4.3,1
-grape_dense_quick,3939,39,5/5,310000,155.0,1
-EOF2
 
+# The checks the verdict matrix (fig_verdict_matrix) is made from.
 cat > "$d/checks.csv" <<'EOF'
 id,group,check,subject,verdict,measured,expected,tolerance,required,reason
 C01,units,fresh apple cell area matches literature mean,apple_fresh_quick,PASS,19800,20000,+-20%,1,
@@ -32,25 +25,22 @@ for i in $(seq 10 34); do
   echo "C$i,filler,filler check number $i to test pagination of long tables,grape_porous$(( (i % 4 + 1) * 5 ))_quick,$v,0.$i,0.5,0.1,$((i % 2)),$( [ "$v" = PASS ] || echo "made-up reason $i" )"
 done >> "$d/checks.csv"
 
-# What the C++ derives from checks.csv (validation/report_data.cpp): verdict per group, the
-# verdict matrix (the figure fig_verdict_matrix's data) (worst verdict per case and group; checks without a case under one row) and
-# the findings sentences. Here from the made-up checks, by the same rules.
-awk -F, 'NR == 1 { print "group,required,checks,pass,fail,inconclusive,not_applicable,verdict" > G
-                   print "case,group,verdict" > M; next }
-  { g = $2; if (!(g in t)) og[++ng] = g; t[g]++; if ($9 == 1) r[g] = 1; n[g, $5]++
-    c = ($4 ~ /^(apple|grape)_/ ? $4 : "(literature_and_claims)"); k = c "," g
+# The verdict matrix the C++ derives from the checks (validation/report_data.cpp): the worst
+# verdict per case and group, checks without a case under one row.
+awk -F, 'NR == 1 { print "case,group,verdict"; next }
+  { g = $2; c = ($4 ~ /^(apple|grape)_/ ? $4 : "(literature_and_claims)"); k = c "," g
     if (!(k in w) || $5 == "FAIL" || ($5 == "INCONCLUSIVE" && w[k] != "FAIL") || ($5 == "PASS" && w[k] == "NOT APPLICABLE")) { if (!(k in w)) ok[++nk] = k; w[k] = $5 } }
-  END { for (i = 1; i <= ng; i++) { g = og[i]
-          v = n[g, "FAIL"] ? "FAIL" : n[g, "INCONCLUSIVE"] ? "INCONCLUSIVE" : n[g, "PASS"] ? "PASS" : "NOT APPLICABLE"
-          print g "," (r[g] + 0) "," t[g] "," (n[g, "PASS"] + 0) "," (n[g, "FAIL"] + 0) "," (n[g, "INCONCLUSIVE"] + 0) "," (n[g, "NOT APPLICABLE"] + 0) "," v > G }
-        for (i = 1; i <= nk; i++) print ok[i] "," w[ok[i]] > M }' G="$d/group_verdicts.csv" M="$d/fig_verdict_matrix.dat" "$d/checks.csv"
-cat > "$d/findings.txt" <<'EOF'
-Verdict: FAIL. 34 checks (made-up): the required checks C04 and C08 fail.
-Reproduces the paper: pores shrink during drying (grape; expected < 1): 0.61.
-Does not reproduce the paper: porosity resists shrinkage (apple; expected A_porous > A_dense at X/X0=0.3): 0.47 vs 0.45, by 0.02 the other way.
-Drying readings: a made-up sentence long enough to wrap onto a second line of the first page of the report so that the layout of wrapped findings is exercised by the mock data as well as the short ones.
-EOF
+  END { for (i = 1; i <= nk; i++) print ok[i] "," w[ok[i]] }' "$d/checks.csv" > "$d/fig_verdict_matrix.dat"
 
+# A text page (x, y, font, colour, text; tab separated), each font and colour once.
+{
+  printf 'x\ty\tfont\tcolour\ttext\n'
+  printf '0.03\t0.955\theading\tblack\tMock report: profile mock (made-up numbers, report test only)\n'
+  printf '0.03\t0.90\tsmall\tblack\tVerdict by check group\n'
+  printf '0.0384\t0.885\tsmall\tfail\ttrend         no   18   16   2   FAIL\n'
+  printf '0.0384\t0.870\tsmall\tgrey\tendpoint      no   12    0   0   NOT APPLICABLE\n'
+  printf '0.03\t0.84\ttext\tblack\tA line in the table font, with a # and an apostrophe'"'"'s quote\n'
+} > "$d/page_mock_01.dat"
 
 XS="1.0 0.8 0.6 0.4 0.3"
 # A metrics figure file (metrics_figure.cpp): MATERIAL SHRINK TITLE; tissue variants dense and
@@ -214,4 +204,7 @@ fig_accuracy_convergence,convergence.gp,replica,Convergence with resolution
 fig_verdict_matrix,verdicts.gp,summary,Verdict matrix: case by check group
 EOF2
 echo "fig_tissue_apple_missing_quick_0.30: no snapshot (made-up skip)" > "$d/figures_skipped.txt"
+# The PDF's pages: the text page, then the figures in their list's order.
+{ echo "name,script,kind"; echo "page_mock_01,text_page.gp,text"
+  tail -n +2 "$d/figures.csv" | while IFS=, read -r name script _; do echo "$name,$script,figure"; done; } > "$d/pages.csv"
 echo "mock data written to $d" >&2

@@ -319,7 +319,6 @@ void write_report_data(const std::vector<CaseRun>& runs, const std::vector<Check
   atomic_write(data + "/sweeps.csv", sweeps_csv(runs));
   atomic_write(data + "/checks.csv", checks_csv(checks));
   atomic_write(data + "/runs.csv", runs_csv(runs));
-  atomic_write(data + "/profile.txt", opt.profile + "\n" + opt.description + "\n" + runs_line(runs) + "\n");
   atomic_write(data + "/group_verdicts.csv", group_verdicts_csv(checks));
   const std::string findings = findings_txt(runs, checks, ref);
   atomic_write(data + "/findings.txt", findings);
