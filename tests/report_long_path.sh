@@ -6,7 +6,8 @@
 # report that draws here could fail under CI's checkout path. (The old accuracy.gp failed at 3 of
 # these 6 lengths.) Fails if make_report.sh or gnuplot fails or a figure of the fixture's list
 # (figures.csv) is missing. The fixture is the smoke profile's data folder as drycell-validate
-# writes it (no grape tissue: the C++ lists that figure as skipped).
+# writes it, text pages and page list (pages.csv) included (no grape tissue: the C++ lists that
+# figure as skipped).
 set -euo pipefail
 src=$1
 base=$(mktemp -d "${TMPDIR:-/tmp}/drycell_longpath.XXXXXX")

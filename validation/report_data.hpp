@@ -1,7 +1,8 @@
 #pragma once
 // Writes what the gnuplot report reads (reports/out/<profile>/data/: the
-// tables, one data file per figure and the figure list figures.csv) and the
-// text verdict (summary.md), then calls reports/make_report.sh.
+// tables, one data file per figure and the figure list figures.csv, the text
+// pages and the page list pages.csv: report_pages.hpp) and the text verdict
+// (summary.md), then calls reports/make_report.sh.
 #include <string>
 #include <vector>
 
