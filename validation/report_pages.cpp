@@ -113,13 +113,13 @@ TextFlow checks_appendix(const PagesInput& in) {
   // The verdict counts, in order of first appearance.
   std::vector<std::pair<std::string, int>> counts;
   std::vector<std::vector<std::string>> rows;
+  auto rel = [&](const std::string& s) { return relative_in(s, in.root); };
   for (const auto& c : in.checks) {
     const std::string v = c.verdict.text();
     auto it = counts.begin();
     while (it != counts.end() && it->first != v) ++it;
     if (it == counts.end()) counts.push_back({v, 1});
     else ++it->second;
-    auto rel = [&](const std::string& s) { return relative_in(s, in.root); };
     rows.push_back({c.id, rel(c.check), rel(c.subject), v, rel(c.measured), rel(c.expected), rel(c.tolerance),
                     c.required ? "yes" : "no", rel(c.reason)});
   }
