@@ -1,8 +1,8 @@
 # accuracy.gp - accuracy against cost: error in A/A0 (left) and P/P0 (right) against wall time,
 # log-log, one colour per case; Pareto-optimal runs filled and joined in order of wall time,
-# dominated runs open. Each point is labelled "resolution dt K". Plots datadir/<name>.dat
+# dominated runs open, runs with settle = "fast" ringed by a triangle as well. Each point is labelled "resolution dt K". Plots datadir/<name>.dat
 # (validation/accuracy/accuracy_figures.cpp): block 0 the series table (pareto, dominated,
-# labels), then one block per series: wall_time_s, |error_A|, |error_P| (NaN where a log axis
+# fast, labels), then one block per series: wall_time_s, |error_A|, |error_P| (NaN where a log axis
 # cannot draw it), label. Plot commands are joined with '.', not sprintf: gnuplot 5.4's sprintf
 # truncates long results when the format holds '%%'.
 #   gnuplot -e "datadir='D'; outdir='O'; rep='reports'; name='fig_accuracy_cost'" accuracy.gp
@@ -31,6 +31,7 @@ do for [p = 1:2] {
         k = nth(SK, i); ix = ' F index '.nth(SB, i).' using (column("wall_time_s")):(column("'.e.'"))'
         lc = word(PAL, (nthi(SS, i) - 1) % 6 + 1)
         if (k eq 'pareto') { cmd = cmd.sep.ix.' with linespoints pt 7 ps '.gprintf('%.2f', 2*PS).' lw 2.5 lc rgb "'.lc.'" title "'.nth(ST, i).'"' }
+        if (k eq 'fast') { cmd = cmd.sep.ix.' with points pt 8 ps '.gprintf('%.2f', 2.6*PS).' lw 2 lc rgb "'.lc.'" title "'.nth(ST, i).'"' }
         if (k eq 'dominated') { cmd = cmd.sep.ix.' with points pt 6 ps '.gprintf('%.2f', 1.8*PS).' lw 2 lc rgb "'.lc.'" title "'.nth(ST, i).'"' }
         if (k eq 'labels') { cmd = cmd.sep.ix.':(strcol("label")) notitle with labels offset char 0.8, char 0.7 left font ",10" tc ls 101' }
         sep = ', '

@@ -41,6 +41,10 @@ TEST(AccuracyStudy, GoodFileLoads) {
   ASSERT_EQ(s.scenes.size(), 1u);
   EXPECT_EQ(s.scenes[0].resolutions.back(), 6);  // the reference
   EXPECT_DOUBLE_EQ(s.scenes[0].dt_factor, 0.8);
+  EXPECT_TRUE(s.scenes[0].settles.empty());
+  const auto f = accuracy::load_study(write_study(std::string(kGood) + "settles = [\"fast\"]\n").string());
+  ASSERT_EQ(f.scenes[0].settles.size(), 1u);
+  EXPECT_EQ(f.scenes[0].settles[0], "fast");
 }
 
 TEST(AccuracyStudy, BadInputNamesKeyAndReason) {
@@ -58,6 +62,8 @@ TEST(AccuracyStudy, BadInputNamesKeyAndReason) {
             std::string::npos);
   EXPECT_NE(error_of(edit("base_resolution = 5", "base_resolution = 5\nresoluton = 3")).find("resoluton"),
             std::string::npos);
+  EXPECT_EQ(error_of(edit("base_resolution = 5", "base_resolution = 5\nsettles = [\"quick\"]")),
+            "scene[0].settles: unknown settle mode 'quick' (the ladder runs in \"dynamics\"; extra: fast)");
   EXPECT_EQ(error_of(good + "[extra]\nx = 1\n"), "extra: unknown key");
   EXPECT_EQ(error_of("[study]\nname = \"t\"\n"), "scene: at least one [[scene]] is needed");
 }

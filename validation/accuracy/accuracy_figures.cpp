@@ -19,7 +19,7 @@ double loggable(double e) { return std::isfinite(e) && std::abs(e) > 0 ? std::ab
 std::string label(const CostPoint& p) {  // "resolution dt=.. K=.." beside each point
   std::ostringstream o;
   o.precision(6);
-  o << p.resolution << " dt=" << p.dt_s << " K=" << p.K_Pa;
+  o << p.resolution << " dt=" << p.dt_s << " K=" << p.K_Pa << (p.settle == "dynamics" ? "" : " " + p.settle);
   return o.str();
 }
 
@@ -39,9 +39,12 @@ Figure cost_figure(const std::vector<CostPoint>& pts) {
   int j = 0;
   for (const auto& sc : scenes_of(pts, false)) {
     ++j;
-    std::vector<CostPoint> front, dominated;
+    std::vector<CostPoint> front, dominated, fast;
     for (const auto& p : pts)
-      if (p.scene == sc) (p.pareto ? front : dominated).push_back(p);
+      if (p.scene == sc) {
+        (p.pareto ? front : dominated).push_back(p);
+        if (p.settle != "dynamics") fast.push_back(p);
+      }
     std::stable_sort(front.begin(), front.end(),
                      [](const CostPoint& a, const CostPoint& b) { return a.wall_time < b.wall_time; });
     table.push_back({static_cast<int>(blocks.size()) + 1, "pareto", sc + " Pareto", j, 0, 0});
@@ -49,6 +52,12 @@ Figure cost_figure(const std::vector<CostPoint>& pts) {
     if (!dominated.empty()) {
       table.push_back({static_cast<int>(blocks.size()) + 1, "dominated", sc + " dominated", j, 0, 0});
       blocks.push_back(dominated);
+    }
+    // The settle = "fast" runs marked again (docs/time-to-solution.md): the
+    // same errors and wall times, drawn as triangles over their circles.
+    if (!fast.empty()) {
+      table.push_back({static_cast<int>(blocks.size()) + 1, "fast", sc + " settle fast", j, 0, 0});
+      blocks.push_back(fast);
     }
   }
   table.push_back({static_cast<int>(blocks.size()) + 1, "labels", "", 0, 0, 0});

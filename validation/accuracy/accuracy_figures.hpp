@@ -16,6 +16,7 @@ struct CostPoint {
   double dt_s = 0, K_Pa = 0, wall_time = 0;
   double error_A = 0, error_P = 0, error_area = 0, error_pressure = 0;
   bool reference = false, pareto = false;
+  std::string settle = "dynamics";
 };
 
 // fig_accuracy_cost and fig_accuracy_convergence, always both (an empty one

@@ -76,6 +76,9 @@ StudySpec load_study(const std::string& path) {
       if (!(f > 0 && f <= 1)) sc.fail("dt_factors", "each must be in (0, 1]: a fraction of the stability limit");
     for (double f : e.K_factors)
       if (!(f > 0)) sc.fail("K_factors", "each must be positive");
+    if (sc.present("settles")) e.settles = sc.texts("settles");
+    for (const auto& m : e.settles)
+      if (m != "fast") sc.fail("settles", "unknown settle mode '" + m + "' (the ladder runs in \"dynamics\"; extra: fast)");
     sc.finish();
     s.scenes.push_back(e);
   }
@@ -92,12 +95,13 @@ std::vector<Variant> run_study(const StudySpec& spec, const StudyOptions& opt) {
     const Scene base = load_scene(base_path);  // bad input stops here, with its message
     const std::string base_text = read_file(base_path);
     const std::string mat_text = read_file(base.material_file);
-    auto add = [&](const std::string& ladder, int res, double f, double kf) {
+    auto add = [&](const std::string& ladder, int res, double f, double kf, const std::string& settle = "dynamics") {
       Variant v;
-      v.scene = e.key, v.ladder = ladder, v.resolution = res, v.dt_factor = f, v.K_factor = kf;
+      v.scene = e.key, v.ladder = ladder, v.resolution = res, v.dt_factor = f, v.K_factor = kf, v.settle = settle;
       v.K_Pa = base.material.K * kf;
       v.reference = ladder == "resolution" && res == e.resolutions.back();
-      const std::string name = e.key + "_k" + std::to_string(res) + "_f" + tag(f) + "_K" + tag(kf);
+      const std::string name = e.key + "_k" + std::to_string(res) + "_f" + tag(f) + "_K" + tag(kf) +
+                               (settle == "dynamics" ? "" : "_" + settle);
       std::string mat_path = fs::absolute(base.material_file).string();
       if (kf != 1.0) {
         // The material with K scaled: everything else as in the library.
@@ -116,6 +120,7 @@ std::vector<Variant> run_study(const StudySpec& spec, const StudyOptions& opt) {
       txt = set_key(txt, "dt", "\"auto\"", "[run]\n");
       txt = set_key(txt, "dt_factor", num(f), "[run]\n");
       txt = set_key(txt, "max_steps", "5000000", "[run]\n");
+      txt = set_key(txt, "settle", "\"" + settle + "\"", "[run]\n");
       const std::string path = (cases_dir / (name + ".toml")).string();
       if (!fs::exists(path) || read_file(path) != txt) atomic_write(path, txt);  // unchanged: keep its key valid
       v.run.case_file = fs::relative(path, opt.root).string();
@@ -126,6 +131,8 @@ std::vector<Variant> run_study(const StudySpec& spec, const StudyOptions& opt) {
       if (f != e.dt_factor) add("dt", e.base_resolution, f, 1.0);
     for (double kf : e.K_factors)
       if (kf != 1.0) add("K", e.base_resolution, e.dt_factor, kf);
+    for (const auto& m : e.settles)
+      for (int r : e.resolutions) add("settle_" + m, r, e.dt_factor, 1.0, m);
   }
   std::vector<validation::CaseRun> runs;
   for (const auto& v : vs) runs.push_back(v.run);
@@ -194,7 +201,7 @@ std::vector<validation::Figure> write_study_tables(const StudySpec& spec, const 
   orders << std::setprecision(4);
   cost << "case,ladder,resolution,dt_factor,dt_s,K_Pa,wall_time_s,steps,particles,stable,equilibrium,x_over_x0";
   for (const auto& m : metrics()) cost << ",error_" << m.name;
-  cost << ",reference,pareto\n";
+  cost << ",reference,pareto,settle\n";
   errs << "case,ladder,resolution,dt_factor,K_Pa,x_over_x0,metric,value,reference_value,error\n";
   orders << "case,metric,x_over_x0,order,points,resolutions\n";
   table << "case,metric,x_over_x0,target_error,resolution,dt_factor,K_Pa,wall_time_s,met\n";
@@ -227,14 +234,14 @@ std::vector<validation::Figure> write_study_tables(const StudySpec& spec, const 
            << "," << v.run.wall_time() << "," << v.run.steps() << "," << (last ? last->particles : 0) << ","
            << (stable ? 1 : 0) << "," << (all_eq ? 1 : 0) << "," << xd;
       for (const auto& m : metrics()) cost << "," << error(v, *ref, m, xd);
-      cost << "," << (v.reference ? 1 : 0) << "," << (pareto ? 1 : 0) << "\n";
+      cost << "," << (v.reference ? 1 : 0) << "," << (pareto ? 1 : 0) << "," << v.settle << "\n";
       auto err = [&](const std::string& name) {
         for (const auto& m : metrics())
           if (m.name == name) return error(v, *ref, m, xd);
         return double(NAN);
       };
       points.push_back({e.key, v.ladder, v.resolution, v.dt_s, v.K_Pa, v.run.wall_time(), err("A"), err("P"),
-                        err("area_um2"), err("pressure"), v.reference, pareto});
+                        err("area_um2"), err("pressure"), v.reference, pareto, v.settle});
       for (const auto& s : ref->run.states)
         for (const auto& m : metrics()) {
           const auto* a = v.run.at(s.x_nominal);

@@ -23,6 +23,9 @@ struct SceneSpec {
   double dt_factor = 0.8;    // fraction of the stability limit for the resolution ladder
   std::vector<double> dt_factors;  // extra runs at base_resolution
   std::vector<double> K_factors;   // extra runs at base_resolution, K x factor
+  // Settle modes besides "dynamics" ([run] settle, docs/time-to-solution.md):
+  // the resolution ladder again in each, against the same dynamics reference.
+  std::vector<std::string> settles;
 };
 
 struct StudySpec {
@@ -33,7 +36,8 @@ struct StudySpec {
 StudySpec load_study(const std::string& path);
 
 struct Variant {
-  std::string scene, ladder;  // ladder: resolution | dt | K
+  std::string scene, ladder;  // ladder: resolution | dt | K | settle_<mode>
+  std::string settle = "dynamics";
   int resolution = 0;
   double dt_factor = 0, K_factor = 1, K_Pa = 0;
   bool reference = false;
