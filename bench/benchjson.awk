@@ -8,6 +8,8 @@
 #   awk -v mode=best    -f benchjson.awk F.json ...   one row per file and benchmark:
 #       file name reps best_rate median_rate worst_rate best_real_us particles omp_threads
 #   awk -v mode=context -f benchjson.awk F.json       key<TAB>value of the "context" object
+#   awk -v mode=counter -v key=K -f benchjson.awk F.json ...   one row per repetition that has
+#       counter K: file name rep value real_us
 #
 # Output is tab separated, no header. "name" drops the "/real_time" suffix.
 # best = largest particle_steps_per_s over the repetitions (interference on a
@@ -54,7 +56,9 @@ in_bm && inrec && /^[ \t]*}/ {
   rep = ("repetition_index" in r) ? r["repetition_index"] : 0
   err = (r["error_occurred"] == "true") ? r["error_message"] : ""
   us = to_us(r["real_time"] + 0, r["time_unit"])
-  if (mode == "runs") {
+  if (mode == "counter") {
+    if (key in r && err == "") print FILENAME, name, rep, r[key] + 0, us
+  } else if (mode == "runs") {
     print FILENAME, name, rep, us, r["particles"] + 0, r["omp_threads"] + 0, r["particle_steps_per_s"] + 0, err
   } else if (mode == "best" && err == "") {
     k = FILENAME SUBSEP name

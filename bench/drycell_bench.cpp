@@ -21,6 +21,11 @@
 //   Ceiling/parallel_compute  an ideal parallel loop: the machine's own speed-up limit
 //   Effect/<effect>           that effect's apply() alone on the paper tissue
 //                             (lists built, inside the full simulation; every thread count)
+//   Equilibrium/<case>/settle:<mode>  time to solution: the fresh state of a
+//                             quick tissue run from its set-up to equilibrium,
+//                             once per repetition (1 thread); counters steps,
+//                             simulated_s, equilibrium (1 or 0); its
+//                             particle_steps_per_s is particles x steps / wall s
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -40,6 +45,7 @@
 #include "model/drying.hpp"
 #include "model/geometry.hpp"
 #include "model/registry.hpp"
+#include "model/run_state.hpp"
 #include "model/simulation.hpp"
 
 #ifndef DRYCELL_SOURCE_DIR
@@ -59,6 +65,10 @@ struct CaseSpec {
   std::string file;  // relative to the source tree
   bool tissue;
 };
+
+// The tissue whose time to equilibrium is tracked (issue 14 point 5): 17
+// cells, about 40 s of its fresh state in dynamics on the development VM.
+const std::string kEquilibriumCase = "cases/tissue/apple_mini_quick.toml";
 
 const std::vector<CaseSpec>& cases() {
   static const std::vector<CaseSpec> c = {
@@ -265,6 +275,37 @@ std::vector<std::string> listed(const std::string& file) {
 
 bool exists(const std::string& file) { return std::ifstream(source_dir() + "/" + file).good(); }
 
+// One state from set-up to equilibrium: what a user waits for. The steps are
+// deterministic (a change is a change of the path, not noise); the wall time
+// is the benchmark's own.
+void bm_equilibrium(benchmark::State& st, std::string file, bool fast) {
+  guarded(st, [&](benchmark::State& st) {
+    Threads scope(1);
+    drycell::Scene sc;
+    try {
+      sc = drycell::load_scene(source_dir() + "/" + file);
+    } catch (const drycell::CaseError& e) {
+      throw std::runtime_error(e.what());
+    }
+    sc.fast_settle = fast;
+    drycell::StateResult r;
+    int particles = 0;
+    for (auto _ : st) {
+      Simulation sim(drycell::scene_start_state(sc), sc.effects_fresh);
+      particles = sim.state().p.size();
+      r = drycell::run_state(sim, 1.0, 1.0, sc.drying, sc.run, nullptr);
+    }
+    if (r.stop_reason == "unstable") { st.SkipWithError(r.diag.message.c_str()); return; }
+    st.counters["particles"] = particles;
+    st.counters["omp_threads"] = omp_get_max_threads();
+    st.counters["steps"] = static_cast<double>(r.steps);
+    st.counters["simulated_s"] = r.sim_time;
+    st.counters["equilibrium"] = r.equilibrium ? 1 : 0;
+    st.counters["particle_steps_per_s"] =
+        benchmark::Counter(static_cast<double>(particles) * static_cast<double>(r.steps), benchmark::Counter::kIsRate);
+  });
+}
+
 void register_all() {
   auto opts = [](benchmark::internal::Benchmark* b) {
     b->UseRealTime()->Unit(benchmark::kMicrosecond);
@@ -298,6 +339,13 @@ void register_all() {
     for (int t : thread_counts)
       opts(benchmark::RegisterBenchmark(("Step/" + c.key + sfx(t)).c_str(), bm_step, c.key, list, t));
   }
+  if (exists(kEquilibriumCase))
+    for (const bool fast : {false, true})
+      benchmark::RegisterBenchmark(("Equilibrium/apple_mini_quick/settle:" + std::string(fast ? "fast" : "dynamics") + sfx(1)).c_str(),
+                                   bm_equilibrium, kEquilibriumCase, fast)
+          ->UseRealTime()
+          ->Unit(benchmark::kSecond)
+          ->Iterations(1);
   // The per-effect breakdown runs at 1 thread: work per step, which a shared
   // machine reproduces to a few percent (bench/README.md "Noise").
   const auto paper = std::find_if(present.begin(), present.end(),

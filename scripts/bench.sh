@@ -118,6 +118,28 @@ ctx() { awk -v mode=context -f "$awkj" "$1" | awk -F'\t' -v k="$2" '$1 == k { pr
 foreign=$(ctx "$json" foreign_load_cores); foreign=${foreign:-0}
 busy=$(awk -v f="$foreign" -v l="$BUSY_LIMIT" 'BEGIN { print (f > l) ? 1 : 0 }')
 
+# Time to solution (Equilibrium/* rows): steps and the best wall time of one
+# state to equilibrium, against the baseline's where it has them. Steps are
+# deterministic, so a change in them is a change of the path the code takes
+# (shown, not gated); the wall time is gated with the other rows through
+# particle_steps_per_s.
+time_to_equilibrium() {
+  local base=$1
+  awk -v mode=counter -v key=steps -f "$awkj" "$json" | grep -q . || return 0
+  echo
+  echo "time to equilibrium (one state from set-up, 1 thread):"
+  { [ -n "$base" ] && awk -v mode=counter -v key=steps -f "$awkj" "$base" | sed 's/^/B\t/'
+    awk -v mode=counter -v key=steps -f "$awkj" "$json" | sed 's/^/N\t/'; } |
+  awk -F'\t' '{ k = $3; if (!(k in seen)) { seen[k] = 1; order[++n] = k }
+      if ($1 == "B") { bs[k] = $5; if (!(k in bt) || $6 < bt[k]) bt[k] = $6 }
+      else { ns[k] = $5; if (!(k in nt) || $6 < nt[k]) nt[k] = $6 } }
+    END { printf "%-52s %12s %12s %10s %10s  %s\n", "benchmark", "steps base", "steps now", "s base", "s now", ""
+      for (i = 1; i <= n; i++) { k = order[i]; if (!(k in ns)) continue
+        b = (k in bs) ? sprintf("%d", bs[k]) : "-"; bw = (k in bt) ? sprintf("%.1f", bt[k] / 1e6) : "-"
+        note = ((k in bs) && bs[k] != ns[k]) ? "steps changed: the path changed" : ""
+        printf "%-52s %12s %12d %10s %10.1f  %s\n", k, b, ns[k], bw, nt[k] / 1e6, note } }'
+}
+
 status=0
 # Everything from here on is also written to OUT/summary.txt.
 exec 4>&1 > >(tee "$OUT/summary.txt")
@@ -190,7 +212,9 @@ if [ -r "$BASELINE" ]; then
     [ "$busy" = 1 ] && echo "bench.sh: the machine was busy (other processes: $foreign cores > BUSY_LIMIT $BUSY_LIMIT): this may be noise; run again on a quiet machine"
     status=1
   fi
+  time_to_equilibrium "$BASELINE"
 else
+  time_to_equilibrium ""
   if [ -n "$first_baseline" ]; then
     mkdir -p "$(dirname "$first_baseline")"
     cp "$json" "$first_baseline.tmp" && mv "$first_baseline.tmp" "$first_baseline"
