@@ -180,6 +180,9 @@ INSTANTIATE_TEST_SUITE_P(Registry, GoldenEffect, ::testing::ValuesIn(registry_na
 TEST(GoldenRun, PorousTissueThreeHundredSteps) {
   Scene sc = load_scene(test::source_path("cases/tissue/apple_porous20_quick.toml"));
   sc.run.max_steps = 300;
+  // The physical dynamics, whatever path the library case settles by (D31):
+  // this file pins the equations, not the settle mode.
+  sc.fast_settle = false;
   const std::string head =
       "# DryCell golden: cases/tissue/apple_porous20_quick.toml, fresh state, 300 steps (tests/test_golden.cpp)\n"
       "# regenerate: DRYCELL_REGENERATE_GOLDEN=1 build/tests/drycell_tests --gtest_filter='*Golden*'\n";
