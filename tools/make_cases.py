@@ -68,13 +68,8 @@ def effects_block(effects):
     return f"[effects]\nlist = [{items}]\n"
 
 
-def run_block(r, relaxation=None, checkpoint=None, half_step=False, fast=False):
+def run_block(r, relaxation=None, checkpoint=None, half_step=False):
     extra = f"relaxation_time = {relaxation}\n" if relaxation else ""
-    if fast:
-        extra += ('# A quicker path to each state\'s equilibrium (D31, docs/time-to-solution.md):\n'
-                  '# lower viscosity, faster osmosis and heavier walls while settling; the\n'
-                  '# turgid end points are those of settle = "dynamics" within 1e-3.\n'
-                  'settle = "fast"\n')
     if half_step:
         extra += ('# The half-step density update (D24): the prescribed-moisture reading is\n'
                   '# unstable with the lagged one (docs/stability.md).\n'
@@ -167,7 +162,7 @@ turgor_exponent = 1.0
 ramp_time = 2e-5
 on_failure = "stop"
 
-{run_block(r, RELAXATION_TIME, 50000 if res == 'paper' else None, fast=res == 'quick')}
+{run_block(r, RELAXATION_TIME, 50000 if res == 'paper' else None)}
 {effects_block(TISSUE_EFFECTS)}""")
 
 
@@ -198,7 +193,7 @@ turgor_exponent = 1.0
 ramp_time = 2e-5
 on_failure = "stop"
 
-{run_block(r, RELAXATION_TIME, fast=True)}
+{run_block(r, RELAXATION_TIME)}
 {effects_block(TISSUE_EFFECTS)}""")
 
 
