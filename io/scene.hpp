@@ -27,8 +27,9 @@ struct Scene {
   RunControl run;
   double relaxation_time = 0;  // [run] relaxation_time, for relaxation_damping
   // [run] settle: "dynamics" integrates physical time to each equilibrium;
-  // "fast" takes a quicker path to the same end points ([run.fast],
-  // docs/time-to-solution.md).
+  // "fast" takes a quicker path ([run.fast]): turgid areas and perimeters
+  // land within 1e-3 of the dynamics', pores and wrinkled dried states move
+  // by up to 6e-3 (docs/time-to-solution.md).
   bool fast_settle = false;
   struct FastSettle {
     double viscosity_factor = 0.1;  // mu while settling (static equilibria do not depend on mu)

@@ -23,8 +23,9 @@ struct Constants {
   double k_pectin = 0;  // pectin spring per bond (N/m)
   double wall_stiffness = 0;  // G Z0 T0 (N)
   double relaxation_time = 0; // tau of relaxation_damping (s), from the case file
-  // [run] settle = "fast" (docs/time-to-solution.md): they change the path
-  // to each equilibrium, not where it lies; 1 is the physical dynamics.
+  // [run] settle = "fast" (docs/time-to-solution.md): meant to change the
+  // path to each equilibrium, not where it lies (measured: pores and wrinkled
+  // dried states still move); 1 is the physical dynamics.
   double viscosity_scale = 1;  // multiplies mu in viscous_force
   double osmosis_scale = 1;    // multiplies L_p in osmotic_mass_transfer
   double wall_inertia = 1;     // wall particles carry this multiple of their mass

@@ -54,9 +54,10 @@ else()
 endif()
 # The longest runs (a porous grape tissue and a prescribed-moisture cell
 # driven far, ~half a minute each in Release; a seven-cell tissue settled
-# twice, ~1 minute) are labelled no_sanitize: `make sanitize` leaves them out. They run the same step loop,
-# effects and guard the shorter tests run under the sanitizers, only for
-# longer, and would add most of the sanitizer run's time.
+# twice, ~1 minute) are labelled no_sanitize: `make sanitize` leaves them
+# out. They run the same step loop, effects and guard the shorter tests run
+# under the sanitizers, only for longer, and would add most of the
+# sanitizer run's time.
 set(DRYCELL_LONG_TESTS "HardCases.GrapePorousTissueDrivenToATenth:HardCases.PrescribedMoistureNeedsTheHalfStepDensity:FastSettle.TissueReachesTheDynamicsEquilibrium")
 gtest_discover_tests(drycell_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}

@@ -1,7 +1,7 @@
 // [run] settle = "fast" (docs/time-to-solution.md) changes the path to each
-// equilibrium, not the equilibrium: the same single cell and mini tissue,
-// run with both modes, end at the same areas and pressures, and the fast mode
-// gets there in fewer steps. The settle factors themselves: the physical
+// turgid equilibrium, not the equilibrium: the same single cell and a small
+// tissue, run with both modes, end at the same areas and pressures, and the
+// fast mode gets the tissue there in fewer steps. The settle factors themselves: the physical
 // wall mass is still what is reported, and the dynamics mode is untouched.
 #include <gtest/gtest.h>
 
