@@ -184,6 +184,17 @@ Scene load_scene(const std::string& case_path, const LoadOptions& opt) {
           "must be in [0, 100]");
   sc.drying.ramp_time = d.number("ramp_time", 0.0);
   require(sc.drying.ramp_time >= 0, d, "ramp_time", "must not be negative");
+  // The adaptive ramp (D32): its keys only with ramp = "adaptive", and it
+  // needs a pace to hold back.
+  const bool adaptive = d.choice("ramp", {"fixed", "adaptive"}, "fixed") == "adaptive";
+  for (const char* key : {"ramp_density_floor", "ramp_wait_limit"})
+    require(adaptive || !d.present(key), d, key, "only with ramp = \"adaptive\"");
+  if (adaptive) {
+    require(sc.drying.ramp_time > 0, d, "ramp_time", "must be positive with ramp = \"adaptive\" (the pace it holds back)");
+    sc.drying.density_floor = d.positive("ramp_density_floor", 0.95);
+    require(sc.drying.density_floor < 1, d, "ramp_density_floor", "must be below 1 (a fraction of rho0)");
+    sc.drying.wait_limit = d.positive("ramp_wait_limit", 10 * sc.drying.ramp_time);
+  }
   sc.stop_on_failure = d.choice("on_failure", {"stop", "continue"}, "stop") == "stop";
   d.finish();
 
@@ -235,6 +246,10 @@ Scene load_scene(const std::string& case_path, const LoadOptions& opt) {
   require(rho.size() == 2 && rho[0] > 0 && rho[0] < 1 && rho[1] > 1, st, "rho_band", "must be [low < 1, high > 1]");
   sc.run.stab.rho_low = rho[0];
   sc.run.stab.rho_high = rho[1];
+  // A floor at or below the guard's band would let the guard stop the run first.
+  require(!sc.drying.adaptive() || sc.drying.density_floor > sc.run.stab.rho_low, d, "ramp_density_floor",
+          "must lie above the density guard's low end (run.stability.rho_band[0] = " +
+              std::to_string(sc.run.stab.rho_low) + ")");
   const auto zb = st.numbers("height_band", std::vector<double>{sc.run.stab.Z_low, sc.run.stab.Z_high});
   require(zb.size() == 2 && zb[0] > 0 && zb[0] < 1 && zb[1] > 1, st, "height_band", "must be [low < 1, high > 1]");
   sc.run.stab.Z_low = zb[0];

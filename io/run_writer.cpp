@@ -64,6 +64,9 @@ std::string state_summary(const Scene& sc, const State& s, const StateRecord& re
   if (!r.diag.unstable) j.field("x_over_x0_measured", rec.all.x_measured);
   j.field("reading", sc.drying.reading == DryingReading::TurgorControlled ? "turgor_controlled" : "prescribed_moisture");
   j.field("settle", sc.fast_settle ? "fast" : "dynamics");
+  j.field("ramp", sc.drying.adaptive() ? "adaptive" : "fixed").field("ramp_time_s", sc.drying.ramp_time);
+  if (sc.drying.adaptive())
+    j.field("ramp_density_floor", sc.drying.density_floor).field("ramp_wait_limit_s", sc.drying.wait_limit);
   if (sc.fast_settle)
     j.begin_object("fast_settle")
         .field("viscosity_factor", sc.fast.viscosity_factor)
@@ -73,7 +76,7 @@ std::string state_summary(const Scene& sc, const State& s, const StateRecord& re
   j.field("steps", r.steps).field("simulated_time_s", r.sim_time).field("wall_time_s", r.wall_time);
   j.field("threads", omp_get_max_threads()).field("git_revision", git_revision());
   j.field("equilibrium", r.equilibrium).field("stop_reason", r.stop_reason);
-  if (r.diag.unstable) {
+  if (!r.diag.check.empty()) {  // an instability, or the adaptive ramp's physical limit
     j.begin_object("diagnostic")
         .field("check", r.diag.check)
         .field("step", r.diag.step)

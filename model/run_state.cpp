@@ -1,9 +1,34 @@
 #include "run_state.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
 namespace drycell {
+namespace {
+
+// The adaptive ramp's stop: a cell whose fluid stays below the density floor
+// however long its water removal waits. Not an instability: the state is
+// measured as it is, with the reason.
+Diagnostic physical_limit(const State& s, int k, double x_to, const DryingControl& dry) {
+  const Cell& c = s.cells[k];
+  Diagnostic d;
+  d.check = "physical_limit";
+  d.step = s.step, d.time = s.time, d.cell = k;
+  d.value = cell_density_ratio(s, c);
+  double pressure = 0;
+  for (int q = 0; q < c.fluid_count; ++q) pressure += s.p.pressure[c.fluid_begin + q];
+  pressure /= std::max(1, c.fluid_count);
+  d.message = "physical_limit at step " + std::to_string(s.step) + ", t = " + std::to_string(s.time) + " s, cell " +
+              std::to_string(k) + ": water removal waited " + std::to_string(c.wait) + " s at X/X0 = " +
+              std::to_string(c.x_over_x0) + " (target " + std::to_string(x_to) + "), its fluid's mean rho/rho0 " +
+              std::to_string(d.value) + " below the floor " + std::to_string(dry.density_floor) + " (lowest " +
+              std::to_string(cell_lowest_density_ratio(s, c)) + ", mean pressure " + std::to_string(pressure) +
+              " Pa): the wall does not close around less fluid";
+  return d;
+}
+
+}  // namespace
 
 StateResult run_state(Simulation& sim, double x_from, double x_to, const DryingControl& dry,
                       const RunControl& rc, RunObserver* obs, const RunProgress* resume) {
@@ -61,8 +86,18 @@ StateResult run_state(Simulation& sim, double x_from, double x_to, const DryingC
     }
     just_resumed = false;
     const double tin = s.time - start;
-    apply_dryness(s, dry, x_from, x_to, tin);
-    eq.allow(tin >= dry.ramp_time);
+    if (dry.adaptive()) {
+      eq.allow(dryness_reached(s, x_to));
+      const auto [cell, wait] = longest_wait(s);
+      if (wait > dry.wait_limit) {
+        res.diag = physical_limit(s, cell, x_to, dry);
+        res.stop_reason = "physical_limit";
+        break;
+      }
+    } else {
+      apply_dryness(s, dry, x_from, x_to, tin);
+      eq.allow(tin >= dry.ramp_time);
+    }
     if (guard_now && n % rc.check_interval != 0) {
       const Diagnostic d = check_stability(s, rc.stab);
       if (d.unstable) { stop_unstable(d); break; }
@@ -96,7 +131,9 @@ StateResult run_state(Simulation& sim, double x_from, double x_to, const DryingC
     }
     if (rc.snapshot_interval > 0 && n > 0 && n % rc.snapshot_interval == 0 && obs) obs->snapshot(sim);
     const long builds = sim.neighbours().builds();
+    if (dry.adaptive()) pace_dryness(s, dry, x_from, x_to, dt);  // the rate of this very step
     sim.step(dt);
+    if (dry.adaptive()) advance_dryness(s, x_to, dt);
     guard_now = sim.neighbours().builds() != builds;
   }
   res.dt_min = pg.dt_min;

@@ -32,7 +32,7 @@ struct StateResult {
   double sim_time = 0;
   double wall_time = 0;
   bool equilibrium = false;
-  std::string stop_reason;  // equilibrium | max_steps | max_time | unstable
+  std::string stop_reason;  // equilibrium | max_steps | max_time | unstable | physical_limit (adaptive ramp)
   Diagnostic diag;
   SystemMetrics final;
   EquilibriumReport eq;

@@ -36,6 +36,7 @@ add_executable(drycell_tests
   test_run_tables.cpp
   test_registry.cpp
   test_settle.cpp
+  test_adaptive_ramp.cpp
 )
 target_link_libraries(drycell_tests PRIVATE drycell_driver drycell_validation drycell_accuracy drycell_study GTest::gtest_main)
 target_compile_definitions(drycell_tests PRIVATE

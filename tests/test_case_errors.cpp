@@ -175,6 +175,27 @@ TEST_F(CaseErrors, FastUnknownKey) {
   expect_error(error_of(p), p, "run.fast.wal_inertia", "unknown key");
 }
 
+// The adaptive ramp's keys (D32) only with ramp = "adaptive"; it needs a
+// ramp time to pace and a floor between the density guard's band and 1.
+TEST_F(CaseErrors, AdaptiveRampKeysWithoutAdaptiveRamp) {
+  const fs::path p = write_case(edit(case_, "ramp_time = 2e-5\n", "ramp_time = 2e-5\nramp_density_floor = 0.9\n"));
+  expect_error(error_of(p), p, "drying.ramp_density_floor", "only with ramp = \"adaptive\"");
+  const fs::path q = write_case(edit(case_, "ramp_time = 2e-5\n", "ramp_time = 2e-5\nramp = \"smooth\"\n"));
+  expect_error(error_of(q), q, "drying.ramp", "adaptive");
+}
+
+TEST_F(CaseErrors, AdaptiveRampOutOfRange) {
+  const std::string a = edit(case_, "ramp_time = 2e-5\n", "ramp = \"adaptive\"\nramp_time = 2e-5\n");
+  const fs::path p = write_case(edit(a, "ramp_time = 2e-5\n", "ramp_time = 0\n"));
+  expect_error(error_of(p), p, "drying.ramp_time", "must be positive with ramp");
+  const fs::path q = write_case(edit(a, "ramp_time = 2e-5\n", "ramp_time = 2e-5\nramp_density_floor = 1.0\n"));
+  expect_error(error_of(q), q, "drying.ramp_density_floor", "below 1");
+  const fs::path r = write_case(edit(a, "ramp_time = 2e-5\n", "ramp_time = 2e-5\nramp_density_floor = 0.7\n"));
+  expect_error(error_of(r), r, "drying.ramp_density_floor", "above the density guard");
+  const fs::path w = write_case(edit(a, "ramp_time = 2e-5\n", "ramp_time = 2e-5\nramp_wait_limit = -1\n"));
+  expect_error(error_of(w), w, "drying.ramp_wait_limit", "");
+}
+
 TEST_F(CaseErrors, UnknownMaterialFile) {
   const fs::path p = write_case(edit(case_, "../materials/apple.toml", "../materials/quince.toml"));
   expect_error(error_of(p), p, "case.material", "quince.toml");

@@ -69,18 +69,39 @@ long neighbour_builds(const fs::path& summary) {
   return at == std::string::npos ? -1 : std::stol(t.substr(at + key.size()));
 }
 
+// The sweep stopped after `stops` checkpoints and resumed gives the same
+// results, bit for bit, as the sweep run without a stop.
+void expect_resume_equal(const Scene& sc, int stops, const std::string& tag);
+
 class Checkpoint : public ::testing::TestWithParam<int> {};
 
 TEST_P(Checkpoint, ResumedEqualsUninterrupted) {
-  const Scene sc = small_sweep();
-  const fs::path root = test::fresh_temp_dir("drycell_ckpt_" + std::to_string(GetParam()));
+  expect_resume_equal(small_sweep(), GetParam(), std::to_string(GetParam()));
+}
+
+// The adaptive ramp (D32) carries each cell's X/X0 and wait from step to
+// step: a dried state under prescribed moisture with a floor so close to
+// rho0 that the removal waits from about X/X0 0.991 on (measured on this
+// cell), stopped while it waits (checkpoint 4).
+TEST(Checkpoint, ResumedAdaptiveRampEqualsUninterrupted) {
+  Scene sc = small_sweep();
+  sc.drying.reading = DryingReading::PrescribedMoisture;
+  std::erase(sc.effects_dried, std::string("osmotic_mass_transfer"));
+  sc.effects_dried.push_back("moisture_removal");
+  sc.run.half_step_density = true;
+  sc.drying.density_floor = 0.9999, sc.drying.wait_limit = 1.0;
+  expect_resume_equal(sc, 4, "adaptive");
+}
+
+void expect_resume_equal(const Scene& sc, int stops, const std::string& tag) {
+  const fs::path root = test::fresh_temp_dir("drycell_ckpt_" + tag);
   const SweepResult a = test::run_scene_in(sc, root / "whole");
   ASSERT_EQ(a.states.size(), 2u);
   EXPECT_FALSE(fs::exists(root / "whole" / "checkpoint.bin")) << "a finished sweep leaves no checkpoint";
 
   RunOptions cut;
   cut.out_dir = (root / "cut").string();
-  cut.stop_after_checkpoints = GetParam();
+  cut.stop_after_checkpoints = stops;
   EXPECT_THROW(run_scene(sc, cut), SweepInterrupted);
   ASSERT_TRUE(fs::exists(root / "cut" / "checkpoint.bin"));
   cut.stop_after_checkpoints = 0;
@@ -90,8 +111,8 @@ TEST_P(Checkpoint, ResumedEqualsUninterrupted) {
 
   // Where the stop fell: the state count finished before it.
   const long steps_fresh = a.states[0].result.steps;
-  RecordProperty("stop_after_steps", std::to_string(GetParam() * sc.run.checkpoint_interval));
-  RecordProperty("fresh_state_steps", std::to_string(steps_fresh));
+  ::testing::Test::RecordProperty("stop_after_steps", std::to_string(stops * sc.run.checkpoint_interval));
+  ::testing::Test::RecordProperty("fresh_state_steps", std::to_string(steps_fresh));
   EXPECT_EQ(sweep_without_wall_time(root / "whole" / "sweep.csv"), sweep_without_wall_time(root / "cut" / "sweep.csv"));
   for (const char* st : {"state_1.00", "state_0.60"}) {
     for (const char* f : {"timeseries.csv", "final.xyz", "cells.csv"})
@@ -102,7 +123,8 @@ TEST_P(Checkpoint, ResumedEqualsUninterrupted) {
     const long cut_builds = neighbour_builds(root / "cut" / st / "summary.json");
     EXPECT_GE(cut_builds, whole) << st;
     EXPECT_LE(cut_builds, whole + 1) << st;
-    RecordProperty(std::string(st) + "_neighbour_builds", std::to_string(whole) + " / " + std::to_string(cut_builds));
+    ::testing::Test::RecordProperty(std::string(st) + "_neighbour_builds",
+                                    std::to_string(whole) + " / " + std::to_string(cut_builds));
   }
   fs::remove_all(root);
 }
