@@ -18,6 +18,7 @@ SweepPlan sweep_plan(const Scene& sc) {
 State scene_start_state(const Scene& sc) {
   State s = build_state(sc.material, sc.layout);
   s.c.relaxation_time = sc.relaxation_time;
+  s.c.removal_density_floor = sc.drying.density_floor;
   if (sc.fast_settle) {
     s.c.viscosity_scale = sc.fast.viscosity_factor;
     s.c.osmosis_scale = sc.fast.osmosis_factor;

@@ -59,7 +59,7 @@ const std::vector<EffectInfo>& effect_registry() {
       {"osmotic_mass_transfer", {"equation_of_state"}, "mass transfer through the wall (A.18)",
        make_osmotic_mass_transfer, G::Drying, F::None, !E, {"L_p", "Pi", "K", "osmosis_pressure"}},
       {"moisture_removal", {"continuity"}, "prescribed-moisture drying: fluid mass follows X/X0 (D10)",
-       make_moisture_removal, G::Drying, F::None, !E, {"ramp_time"}},
+       make_moisture_removal, G::Drying, F::None, !E, {"ramp_time", "ramp_density_floor", "rho0"}},
       {"pectin", {}, "pectin springs between neighbouring cells (A.21)", make_pectin, G::Tissue, F::Bonded, E,
        {"k_pectin"}},
       {"cell_cell_repulsion", {}, "LJ repulsion between walls of different cells (A.22)", make_cell_cell_repulsion,

@@ -29,6 +29,10 @@ struct Constants {
   double viscosity_scale = 1;  // multiplies mu in viscous_force
   double osmosis_scale = 1;    // multiplies L_p in osmotic_mass_transfer
   double wall_inertia = 1;     // wall particles carry this multiple of their mass
+  // [drying] ramp = "adaptive" (D32): moisture_removal takes no water from a
+  // fluid particle below this rho/rho0 (the cell's total still follows X/X0);
+  // 0: every particle loses the same fraction, as printed.
+  double removal_density_floor = 0;
 };
 
 struct Cell {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "helpers.hpp"
+#include "model/registry.hpp"
 #include "model/run_state.hpp"
 #include "model/sweep.hpp"
 
@@ -78,6 +79,39 @@ TEST(AdaptiveRamp, PausesBelowTheFloorAndLandsOnTheTarget) {
   pace_dryness(s, d, 1.0, 0.8, dt);
   EXPECT_EQ(s.cells[0].dx_dt, 0.0);
   EXPECT_NEAR(s.cells[0].P_T, apple().P_T * 0.8, 1e-9 * apple().P_T);
+}
+
+// Under the adaptive ramp a particle stretched below the floor keeps its
+// water; the others of the cell lose that much more, so the cell's rate is
+// still m_fresh dX/dt. Without the floor every particle loses its share.
+TEST(AdaptiveRamp, RemovalSparesStretchedParticles) {
+  State s = make_state(apple(), 4);
+  record_fresh_reference(s);
+  Cell& c = s.cells[0];
+  c.dx_dt = -2.0;
+  const int low = c.fluid_begin + 3;
+  double fresh = 0;
+  for (double m : c.fluid_mass_fresh) fresh += m;
+  auto removal = make_effects({"moisture_removal"});
+  Neighbours nb;
+  for (double floor : {0.0, 0.95}) {
+    s.c.removal_density_floor = floor;
+    set_density(s, 1.0);
+    s.p.rho[low] = 0.9 * s.mat.rho0;
+    s.p.dmass.setZero();
+    s.p.drho2d.setZero();
+    removal[0]->apply(s, nb, 0.0);
+    double rate = 0;
+    for (int q = 0; q < c.fluid_count; ++q) rate += s.p.dmass[c.fluid_begin + q];
+    EXPECT_NEAR(rate, fresh * c.dx_dt, 1e-12 * fresh) << "floor " << floor;
+    if (floor > 0) {
+      EXPECT_EQ(s.p.dmass[low], 0.0);
+      EXPECT_EQ(s.p.drho2d[low], 0.0);
+      EXPECT_LT(s.p.dmass[low + 1], c.fluid_mass_fresh[4] * c.dx_dt);  // a larger share
+    } else {
+      EXPECT_DOUBLE_EQ(s.p.dmass[low], c.fluid_mass_fresh[3] * c.dx_dt);
+    }
+  }
 }
 
 // The same cell dried to 0.8 both ways: the adaptive ramp ends on the named

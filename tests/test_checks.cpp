@@ -78,6 +78,30 @@ TEST(Checks, StateWithoutEquilibriumFails) {
   EXPECT_NE(c->measured.find("X/X0=0.3 max_time"), std::string::npos) << c->measured;
 }
 
+// A sweep the adaptive ramp stopped at the physical limit (D32) passes with
+// the limit named; the same state stopped by the guard fails.
+TEST(Checks, PhysicalLimitIsNamedNotFailed) {
+  for (const char* reason : {"physical_limit", "unstable"}) {
+    auto runs = healthy();
+    runs[0].expected_states = 4;  // a fourth state, 0.1, listed after 0.3: not run after the stop
+    StateRow& last = runs[0].states[2];
+    last.equilibrium = false;
+    last.stop_reason = reason;
+    last.x_measured = 0.347;
+    const auto cs = run_checks(runs, load_reference(source_path("reference_data")), CheckConfig{});
+    const CheckResult* c = find(cs, "equilibrium", "apple_dense_quick");
+    ASSERT_NE(c, nullptr);
+    if (std::string(reason) == "physical_limit") {
+      EXPECT_EQ(c->verdict, "PASS") << c->measured;
+      EXPECT_NE(c->measured.find("2/4 states; X/X0=0.3: physical limit at measured X/X0 0.347"), std::string::npos)
+          << c->measured;
+    } else {
+      EXPECT_EQ(c->verdict, "FAIL") << c->measured;
+      EXPECT_NE(c->measured.find("X/X0=0.3 unstable"), std::string::npos) << c->measured;
+    }
+  }
+}
+
 TEST(Checks, ConsistencyOutsideThreePercentFailsWithTheNumber) {
   auto runs = healthy();
   runs[1].states[1].cell_consistency = {0.001, -0.047};

@@ -47,15 +47,28 @@ void fluid_order(const CheckInput& in, const Item& it, Recorder& rec) {
           worst);
 }
 
+// A state the adaptive ramp stopped at the physical limit (D32: the wall no
+// longer closes around less fluid) is the model's answer, not a numerical
+// failure: it is named, and the states after it, which the sweep does not
+// run, are not counted as missing. Any other stop fails.
 void equilibrium(const CheckInput&, const Item& it, Recorder& rec) {
   const CaseRun& c = *it.run;
-  std::string failed;
-  for (const auto& s : c.states)
-    if (!s.equilibrium) failed += (failed.empty() ? "" : "; ") + ("X/X0=" + fmt(s.x_nominal) + " " + s.stop_reason);
-  const int missing = c.expected_states - static_cast<int>(c.states.size());
+  std::string failed, limit;
+  int reached = 0;
+  for (const auto& s : c.states) {
+    if (s.stop_reason == "physical_limit") {
+      limit = "; X/X0=" + fmt(s.x_nominal) + ": physical limit at measured X/X0 " + fmt(s.x_measured, 3);
+    } else if (!s.equilibrium) {
+      failed += (failed.empty() ? "" : "; ") + ("X/X0=" + fmt(s.x_nominal) + " " + s.stop_reason);
+    } else {
+      ++reached;
+    }
+  }
+  const int missing = limit.empty() ? c.expected_states - static_cast<int>(c.states.size()) : 0;
   if (missing > 0) failed += (failed.empty() ? "" : "; ") + std::to_string(missing) + " state(s) not run";
-  rec.add("equilibrium", "turgor equilibrium reached at every state", c.name, pass_fail(true, failed.empty()),
-          failed.empty() ? std::to_string(c.states.size()) + "/" + std::to_string(c.expected_states) + " states" : failed,
+  rec.add("equilibrium", "turgor equilibrium reached at every state", c.name,
+          pass_fail(true, failed.empty()),
+          failed.empty() ? std::to_string(reached) + "/" + std::to_string(c.expected_states) + " states" + limit : failed,
           "all states", "criteria D12", "each state is quasi-static: metrics are only meaningful at equilibrium");
 }
 
