@@ -153,6 +153,34 @@ TEST(StudyPlan, PorosityStudyLayoutsPerLevel) {
   fs::remove_all(dir);
 }
 
+// The calibration study of the prescribed cells: a material axis copies the
+// material file; fluid_wall_gap, a case key, is set in the case file and
+// keeps the base material. Single-cell bases, no porosity levels.
+TEST(StudyPlan, CaseKeyAxisEditsTheCaseFile) {
+  const StudySpec spec = load_study_file(test::source_path("studies/calibration_cells.toml"));
+  const fs::path dir = fs::temp_directory_path() / "drycell_study_calibration_plan_test";
+  fs::remove_all(dir);
+  const Plan p = make_plan(spec, DRYCELL_SOURCE_DIR, dir.string());
+  int gap_runs = 0;
+  for (const auto& r : p.runs) {
+    const Scene sc = load_scene(r.case_file);
+    EXPECT_EQ(sc.scene_kind, "single_cell") << r.name;
+    EXPECT_EQ(sc.states.back(), 0.3) << r.name;
+    if (r.parameter == "fluid_wall_gap") {
+      ++gap_runs;
+      EXPECT_DOUBLE_EQ(r.base_value, 1.0);
+      EXPECT_DOUBLE_EQ(sc.layout.fluid_gap, r.value) << r.name;
+      EXPECT_EQ(fs::path(r.material_file).filename().string(), r.material + ".toml");  // the base material
+    } else if (r.parameter == "k_wc") {
+      EXPECT_NE(fs::path(r.material_file).filename().string(), r.material + ".toml");
+      EXPECT_DOUBLE_EQ(sc.material.k_wc, r.value);
+      EXPECT_DOUBLE_EQ(sc.layout.fluid_gap, 1.0);
+    }
+  }
+  EXPECT_EQ(gap_runs, 4);  // two values, two materials
+  fs::remove_all(dir);
+}
+
 std::string study_error(const std::string& body) {
   const fs::path p = fs::temp_directory_path() / "drycell_bad_study.toml";
   std::ofstream(p) << "[study]\nname = \"t\"\nbase = [\"cases/tissue/apple_mini_quick.toml\"]\nseed = 1\n" << body;

@@ -41,6 +41,23 @@ void write_if_changed(const std::string& path, const std::string& text) {
   if (!fs::exists(path) || read_file(path) != text) atomic_write(path, text);
 }
 
+// Parameters that are keys of the case file rather than of the material
+// (issue 13 point 6 asks for the fluid-wall gap): their section and the base
+// case's value. Every other parameter name is a material key.
+struct CaseAxis {
+  const char* name;
+  const char* section;
+  double (*base_value)(const Scene&);
+};
+constexpr CaseAxis kCaseAxes[] = {
+    {"fluid_wall_gap", "geometry", [](const Scene& s) { return s.layout.fluid_gap; }},
+};
+const CaseAxis* case_axis(const std::string& name) {
+  for (const CaseAxis& a : kCaseAxes)
+    if (name == a.name) return &a;
+  return nullptr;
+}
+
 }  // namespace
 
 Plan make_plan(const StudySpec& spec, const std::string& root, const std::string& study_dir) {
@@ -93,7 +110,7 @@ Plan make_plan(const StudySpec& spec, const std::string& root, const std::string
 
     auto material_copy = [&](const std::string& param, double value) {
       std::string name = mat, text = mat_text;
-      if (!param.empty()) {
+      if (!param.empty() && !case_axis(param)) {
         name += "_" + param + "-" + file_tag(value);
         try {
           text = set_material_value(mat_text, param, value);
@@ -121,6 +138,7 @@ Plan make_plan(const StudySpec& spec, const std::string& root, const std::string
         txt = set_key(txt, "geometry", "wall_particles_per_side", std::to_string(res));
         if (!spec.levels.empty()) txt = set_key(txt, "geometry", "removed_cells", list_text(r.cells));
         if (!spec.states.empty()) txt = set_key(txt, "drying", "states", list_text(spec.states));
+        if (const CaseAxis* ca = case_axis(param)) txt = set_key(txt, ca->section, ca->name, toml_number(value));
       } catch (const std::runtime_error& e) {
         throw CaseError{base_path, "study", e.what()};
       }
@@ -142,7 +160,8 @@ Plan make_plan(const StudySpec& spec, const std::string& root, const std::string
     for (const ParameterAxis& ax : spec.parameters) {
       double base_value = 0;
       try {
-        base_value = material_value(mat_text, ax.name);
+        const CaseAxis* ca = case_axis(ax.name);
+        base_value = ca ? ca->base_value(base) : material_value(mat_text, ax.name);
       } catch (const std::runtime_error& e) {
         throw CaseError{spec.file, "parameter", e.what()};
       }
