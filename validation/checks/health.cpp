@@ -109,6 +109,7 @@ void moisture(const CheckInput& in, const Item& it, Recorder& rec) {
     if (std::abs(d) > std::abs(wm) || !std::isfinite(d))
       wm = d, at = "X/X0=" + fmt(s.x_nominal) + " measured " + fmt(s.x_measured, 4);
   }
+  if (any && wm == 0) at = "every dried state exact";  // the adaptive ramp lands on X/X0 (D32)
   const bool prescribed = c.reading != "turgor_controlled";
   rec.add(prescribed ? "moisture" : "moisture_turgor", "measured X/X0 (fluid mass / fresh fluid mass) equals the nominal state",
           c.name, pass_fail(any, std::abs(wm) <= in.cfg.moisture_tol), "worst " + fmt(wm) + " (" + at + ")", "nominal",
