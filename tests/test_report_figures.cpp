@@ -169,6 +169,25 @@ TEST(ReportData, StabilityMapChoosesOtherProfilesByCaseMetadata) {
 // A study's figures: one ensemble figure per material and resolution, a
 // series per panel and level with values only, the series table pointing
 // past the title and itself; one tornado per material, its bars in order.
+// The stability map's reach of a sweep: the lowest state in order with
+// equilibrium; a physical limit (D32) ends it with its reason, like a guard.
+TEST(ReportData, ReachEndsAtAPhysicalLimitWithItsReason) {
+  CaseRun r;
+  for (double x : {1.0, 0.3, 0.1, 0.05}) {
+    StateRow s;
+    s.x_nominal = x;
+    s.equilibrium = x > 0.05;
+    s.stop_reason = x > 0.05 ? "equilibrium" : "physical_limit";
+    s.diagnostic = x > 0.05 ? "" : "physical_limit at step 1: the wall does not close around less fluid";
+    r.states.push_back(s);
+  }
+  const Reach a = reach_of(r);
+  EXPECT_EQ(a.lowest_ok, 0.1);
+  EXPECT_EQ(a.first_fail, 0.05);
+  EXPECT_EQ(a.lowest_listed, 0.05);
+  EXPECT_EQ(a.why.rfind("physical_limit: physical_limit at step 1", 0), 0u) << a.why;
+}
+
 TEST(ReportData, StudyFiguresListAndBlocks) {
   using drycell::study::EnsemblePoint;
   const double nan = NAN;
