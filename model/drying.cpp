@@ -63,8 +63,10 @@ void advance_dryness(State& s, double x_to, double dt) {
   for (Cell& c : s.cells) {
     if (c.dx_dt == 0) continue;
     const double x = c.x_over_x0 + c.dx_dt * dt;
-    // The last step lands on x_to exactly (its rate was left / dt).
-    c.x_over_x0 = (c.dx_dt < 0 ? x <= x_to : x >= x_to) ? x_to : x;
+    // The last step lands on x_to exactly (its rate was left / dt; within
+    // round-off of it counts as there, or a last ulp could be chased forever).
+    const bool there = (c.dx_dt < 0 ? x <= x_to : x >= x_to) || std::abs(x - x_to) <= 1e-12;
+    c.x_over_x0 = there ? x_to : x;
   }
 }
 
