@@ -249,7 +249,12 @@ states = {SWEEP_DRY_END}
 {DRYING_PRESCRIBED}
 {run_block(r, half_step=True)}
 {effects_block(base)}{DRIED_LISTS}""")
-        r = TISSUE_RES["quick"]
+        # A dried prescribed tissue's settling time depends on how its walls
+        # fold: the apple dense tissue took 323,000 steps (1.5e-3 s) at 0.4 on
+        # the fixed ramp and was still 6 tolerances from equilibrium at the
+        # quick cases' 2e-3 s on the adaptive one (437,400 steps): the paper
+        # tissues' 5e-3 s and 2e6 steps.
+        r = dict(TISSUE_RES["quick"], max_time="5e-3", max_steps=2000000)
         tissue_base = base + ["pectin", "cell_cell_repulsion", "relaxation_damping"]
         for variant in DEEP_VARIANTS:
             name = f"{mat}_{variant}_prescribed_quick"
