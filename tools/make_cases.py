@@ -277,7 +277,7 @@ removed_cells = {PORES[variant]}
 [drying]
 states = {SWEEP_DRY_END}
 {DRYING_PRESCRIBED}
-{run_block(r, RELAXATION_TIME, half_step=True)}
+{run_block(r, RELAXATION_TIME, 50000, half_step=True)}
 {effects_block(tissue_base)}{DRIED_LISTS}""")
 
 
