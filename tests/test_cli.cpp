@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "helpers.hpp"
@@ -66,6 +67,75 @@ TEST(Cli, RunnerPassesTheLowestStateAndKeysReuseOnIt) {
   EXPECT_FALSE(b.reused);
   EXPECT_EQ(b.expected_states, 2);
   EXPECT_EQ(b.states.size(), 2u);
+  fs::remove_all(dir);
+}
+
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// An interrupted run (a profile stopped, a Slurm task past its time limit)
+// continues from its checkpoint when its folder was started with the same
+// key, and starts over in an empty folder when not. A stand-in program makes
+// the interruption: without --resume it leaves a checkpoint and exits 3 (a
+// killed run); with --resume it records that and runs the real drycell.
+TEST(Cli, RunnerContinuesAnInterruptedRunFromItsCheckpoint) {
+  const fs::path dir = test::fresh_temp_dir("runner_resume");
+  fs::create_directories(dir);
+  const fs::path calls = dir / "calls.txt";
+  const fs::path stand_in = dir / "drycell_stand_in.sh";
+  std::ofstream(stand_in) << "#!/bin/bash\n"
+                          << "echo \"$*\" >> '" << calls.string() << "'\n"
+                          << "out=; prev=; for a in \"$@\"; do [ \"$prev\" = --out ] && out=$a; prev=$a; done\n"
+                          << "case \" $* \" in *' --resume '*) ;; *) touch \"$out/checkpoint.bin\"; "
+                          << "echo first > \"$out/first_run.txt\"; exit 3;; esac\n"
+                          << "args=(); for a in \"$@\"; do [ \"$a\" = --resume ] || args+=(\"$a\"); done\n"
+                          << "rm -f \"$out/checkpoint.bin\"\n"
+                          << "exec '" << DRYCELL_BINARY << "' \"${args[@]}\"\n";
+  fs::permissions(stand_in, fs::perms::owner_all);
+  validation::RunnerOptions ro;
+  ro.drycell = stand_in.string();
+  ro.root = DRYCELL_SOURCE_DIR;
+  ro.runs_dir = (dir / "runs").string();
+  ro.lowest_state = 0.5;
+  ro.keep_going = true;
+  auto run = [&] {
+    std::vector<validation::CaseRun> runs(1);
+    runs[0].case_file = "cases/single_cell/apple_x03_coarse.toml";
+    validation::run_cases(runs, ro);
+    return runs[0];
+  };
+  const auto killed = run();
+  EXPECT_EQ(killed.exit_code, 3);
+  EXPECT_FALSE(killed.resumed);
+  const fs::path folder = fs::path(killed.folder);
+  ASSERT_TRUE(fs::exists(folder / validation::kPartialKeyFile));
+
+  const auto continued = run();
+  EXPECT_TRUE(continued.resumed);
+  EXPECT_EQ(continued.exit_code, 0);
+  EXPECT_EQ(continued.states.size(), 1u);
+  EXPECT_TRUE(fs::exists(folder / "first_run.txt"));  // the folder was kept, not emptied
+  EXPECT_NE(read_text(calls).find("--resume"), std::string::npos);
+  EXPECT_FALSE(fs::exists(folder / validation::kPartialKeyFile));  // finished: input.key alone
+  EXPECT_TRUE(run().reused);
+
+  // A checkpoint left by a run of other inputs is not continued.
+  std::ofstream(folder / "checkpoint.bin") << "x";
+  std::ofstream(folder / validation::kPartialKeyFile) << "another key";
+  std::ofstream(folder / "input.key") << "another key";
+  const auto restarted = run();
+  EXPECT_FALSE(restarted.resumed);
+  EXPECT_EQ(restarted.exit_code, 3);
+  std::string last;
+  {
+    std::ifstream in(calls);
+    for (std::string line; std::getline(in, line);) last = line;
+  }
+  EXPECT_EQ(last.find("--resume"), std::string::npos) << last;
+  EXPECT_FALSE(fs::exists(folder / "input.key"));  // the folder was emptied: the stale key is gone
   fs::remove_all(dir);
 }
 

@@ -40,6 +40,7 @@ struct CaseRun {
   std::vector<double> planned_states;   // nominal X/X0 the case lists, down to the profile's lowest state
   int expected_states = 0;
   bool reused = false;
+  bool resumed = false;  // continued from the checkpoint of an interrupted run
   int exit_code = 0;
   std::vector<StateRow> states;
   double wall_time() const;

@@ -54,6 +54,11 @@ bool results_current(const std::string& folder, const std::string& key) {
   return fs::exists(key_file) && fs::exists(folder + "/sweep.csv") && read_file(key_file) == key;
 }
 
+bool run_resumable(const std::string& folder, const std::string& key) {
+  const std::string partial = folder + "/" + kPartialKeyFile;
+  return fs::exists(folder + "/checkpoint.bin") && fs::exists(partial) && read_file(partial) == key;
+}
+
 std::string drycell_command(const RunnerOptions& opt, const std::string& case_path, const std::string& folder,
                             int threads) {
   return quote(opt.drycell) + " run " + quote(case_path) + " --out " + quote(folder) + " --threads " +
@@ -85,19 +90,28 @@ void run_cases(std::vector<CaseRun>& runs, const RunnerOptions& opt) {
     for (size_t q; (q = next++) < todo.size();) {
       const size_t k = todo[q];
       CaseRun& r = runs[k];
-      fs::remove_all(r.folder);
-      fs::create_directories(r.folder);
-      const std::string cmd = drycell_command(opt, opt.root + "/" + r.case_file, r.folder, 1) + " > " +
-                              quote(r.folder + "/log.txt") + " 2>&1";
+      // An interrupted long sweep continues from its checkpoint (the result is
+      // the same bit for bit, D23); anything else starts in an empty folder.
+      const bool resume = run_resumable(r.folder, keys[k]);
+      if (!resume) {
+        fs::remove_all(r.folder);
+        fs::create_directories(r.folder);
+        std::ofstream(r.folder + "/" + kPartialKeyFile) << keys[k];
+      }
+      r.resumed = resume;
+      const std::string cmd = drycell_command(opt, opt.root + "/" + r.case_file, r.folder, 1) +
+                              (resume ? " --resume >> " : " > ") + quote(r.folder + "/log.txt") + " 2>&1";
       const int st = std::system(cmd.c_str());
       r.exit_code = WIFEXITED(st) ? WEXITSTATUS(st) : 128;
       if (r.exit_code == 0 || r.exit_code == 1) {
         // 1: a state did not reach equilibrium; the checks judge it. The key is
         // written last, so an interrupted run is never reused.
         std::ofstream(r.folder + "/input.key") << keys[k];
+        fs::remove(r.folder + "/" + kPartialKeyFile);
       }
       std::lock_guard<std::mutex> lock(io);
-      std::fprintf(stderr, "validate: %-28s exit %d\n", r.name.c_str(), r.exit_code);
+      std::fprintf(stderr, "validate: %-28s exit %d%s\n", r.name.c_str(), r.exit_code,
+                   resume ? " (continued from its checkpoint)" : "");
     }
   };
   std::vector<std::thread> pool;

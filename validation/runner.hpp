@@ -19,6 +19,9 @@ struct RunnerOptions {
   bool keep_going = false;  // a case that fails to run (exit >= 2) is reported, not thrown
 };
 
+// The key a run folder was started with; input.key (written last) marks it finished.
+inline constexpr const char* kPartialKeyFile = "input.key.partial";
+
 // What the checks select by (material, scene, pores, layout, resolution,
 // planned states down to lowest_state), from the case's scene.
 void set_metadata(CaseRun& r, const Scene& sc, double lowest_state = 0);
@@ -30,6 +33,11 @@ std::string input_key(const std::string& case_file, const std::string& material_
 std::string run_key(const std::string& case_path, const std::string& material_file, const RunnerOptions& opt);
 // True when FOLDER holds finished results made with this key (nothing to run).
 bool results_current(const std::string& folder, const std::string& key);
+// True when FOLDER holds an interrupted run of this key that can continue:
+// the key it was started with (FOLDER/input.key.partial, written before the
+// run) and the checkpoint it left ([run] checkpoint_interval). A run started
+// with other inputs, or killed before its first checkpoint, starts again.
+bool run_resumable(const std::string& folder, const std::string& key);
 // The command that runs one case into FOLDER (no redirection). Every engine
 // runs exactly this, so results do not depend on where a case ran.
 std::string drycell_command(const RunnerOptions& opt, const std::string& case_path, const std::string& folder,

@@ -44,13 +44,21 @@ const char* kTaskScript = R"SH(#!/bin/bash
 set -u
 line="$(sed -n "$((SLURM_ARRAY_TASK_ID + 1))p" "$1")"
 IFS=$'\t' read -r folder key cmd <<<"$line"
-rm -rf "$folder" && mkdir -p "$folder" || exit 3
-bash -c "$cmd" >"$folder/log.txt" 2>&1
-rc=$?
+# A task killed at its time limit left a checkpoint: the next submission
+# continues it (same key, same result bit for bit); anything else starts over.
+if [ -f "$folder/checkpoint.bin" ] && [ "$(cat "$folder/input.key.partial" 2>/dev/null)" = "$key" ]; then
+  bash -c "$cmd --resume" >>"$folder/log.txt" 2>&1
+  rc=$?
+else
+  rm -rf "$folder" && mkdir -p "$folder" || exit 3
+  printf '%s' "$key" >"$folder/input.key.partial"
+  bash -c "$cmd" >"$folder/log.txt" 2>&1
+  rc=$?
+fi
 echo "$rc" >"$folder/exit_code"
 # 0: every state reached equilibrium; 1: one did not (results are written and
 # judged by the report). The key is written last, so a killed task is re-run.
-if [ "$rc" -le 1 ]; then printf '%s' "$key" >"$folder/input.key"; exit 0; fi
+if [ "$rc" -le 1 ]; then printf '%s' "$key" >"$folder/input.key"; rm -f "$folder/input.key.partial"; exit 0; fi
 exit "$rc"
 )SH";
 
