@@ -3,6 +3,8 @@
 // curve far away, a claim contradicted.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -110,6 +112,24 @@ TEST(Checks, ConsistencyOutsideThreePercentFailsWithTheNumber) {
   ASSERT_NE(c, nullptr);
   EXPECT_EQ(c->verdict, "FAIL");
   EXPECT_NE(c->measured.find("-0.047"), std::string::npos) << c->measured;
+}
+
+// A dried cell whose fluid has no particle with full kernel support gives no
+// consistency figure: the check does not pass over it, it says INCONCLUSIVE
+// and names the state; an error outside +-3 % elsewhere still fails it.
+TEST(Checks, ConsistencyNotMeasurableIsInconclusiveNotPass) {
+  auto runs = healthy();
+  runs[1].states[1].cell_consistency = {0.001, std::nan("")};
+  runs[1].states[1].consistency_all = 0.149;
+  auto cs = run_checks(runs, load_reference(source_path("reference_data")), CheckConfig{});
+  const CheckResult* c = find(cs, "consistency", "apple_porous05_quick");
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->verdict, "INCONCLUSIVE") << c->measured;
+  EXPECT_NE(c->measured.find("1 of 2 cells without a full-support particle (all-particle 0.149)"), std::string::npos)
+      << c->measured;
+  runs[1].states[0].cell_consistency = {0.001, 0.05};
+  cs = run_checks(runs, load_reference(source_path("reference_data")), CheckConfig{});
+  EXPECT_EQ(find(cs, "consistency", "apple_porous05_quick")->verdict, "FAIL");
 }
 
 TEST(Checks, ReversedTrendFails) {

@@ -11,20 +11,36 @@ using measures::fmt;
 void consistency(const CheckInput& in, const Item& it, Recorder& rec) {
   const CaseRun& c = *it.run;
   double worst = 0;
-  std::string where = "-";
+  std::string where = "-", unmeasured;
   int n = 0;
-  for (const auto& s : c.states)
-    for (size_t k = 0; k < s.cell_consistency.size(); ++k)
-      if (std::isfinite(s.cell_consistency[k])) {
-        ++n;
-        if (std::abs(s.cell_consistency[k]) > std::abs(worst)) {
-          worst = s.cell_consistency[k];
-          where = "X/X0=" + fmt(s.x_nominal) + " cell " + std::to_string(k);
-        }
+  for (const auto& s : c.states) {
+    int missing = 0;
+    for (size_t k = 0; k < s.cell_consistency.size(); ++k) {
+      if (!std::isfinite(s.cell_consistency[k])) {
+        ++missing;
+        continue;
       }
-  rec.add("consistency", "SPH zeroth-order consistency error per cell and state", c.name,
-          pass_fail(n > 0, std::abs(worst) <= in.cfg.consistency_tol), "worst " + fmt(worst) + " (" + where + ")", "0",
-          "+-" + fmt(in.cfg.consistency_tol),
+      ++n;
+      if (std::abs(s.cell_consistency[k]) > std::abs(worst)) {
+        worst = s.cell_consistency[k];
+        where = "X/X0=" + fmt(s.x_nominal) + " cell " + std::to_string(k);
+      }
+    }
+    // A dried cell with too little fluid has no particle whose kernel support
+    // lies inside its wall: the stated measure says nothing there, so the
+    // check cannot vouch for that state (the all-particle figure is shown).
+    if (missing > 0)
+      unmeasured += "; X/X0=" + fmt(s.x_nominal) + ": " + std::to_string(missing) + " of " +
+                    std::to_string(s.cell_consistency.size()) + " cells without a full-support particle (all-particle " +
+                    fmt(s.consistency_all) + ")";
+  }
+  const bool within = std::abs(worst) <= in.cfg.consistency_tol;
+  const Verdict v = n == 0 && unmeasured.empty() ? Verdict::NotApplicable
+                    : !within                    ? Verdict::Fail
+                    : !unmeasured.empty()        ? Verdict::Inconclusive
+                                                 : Verdict::Pass;
+  rec.add("consistency", "SPH zeroth-order consistency error per cell and state", c.name, v,
+          "worst " + fmt(worst) + " (" + where + ")" + unmeasured, "0", "+-" + fmt(in.cfg.consistency_tol),
           "paper keeps it within +-3 %; measure: mean over fluid particles with full kernel support of sum V W - 1",
           worst);
 }
