@@ -1,5 +1,7 @@
 #include "effect_power.hpp"
 
+#include <algorithm>
+
 namespace drycell {
 
 EffectPower effect_power(const Simulation& sim, const std::vector<std::string>& effects, double dt) {
@@ -13,9 +15,12 @@ EffectPower effect_power(const Simulation& sim, const std::vector<std::string>& 
   out.wall.assign(out.effects.size() * out.cells, 0.0);
   // The accumulators after each effect, less those before it: its own force.
   Eigen::Matrix2Xd before = Eigen::Matrix2Xd::Zero(2, copy.state().p.size());
-  size_t e_index = 0;
   copy.compute_rates(dt, [&](const Effect& e, const State& s) {
     if (e.stage() != Stage::Rates) return;
+    // By name, not by count: with the half-step density the velocity rates
+    // (continuity, which exerts no force) are not run here, and a counter
+    // would file every later effect's power under its predecessor's name.
+    const size_t e_index = std::find(out.effects.begin(), out.effects.end(), e.name()) - out.effects.begin();
     for (int k = 0; k < out.cells; ++k) {
       const Cell& c = s.cells[k];
       double pf = 0, pw = 0;
@@ -27,7 +32,6 @@ EffectPower effect_power(const Simulation& sim, const std::vector<std::string>& 
       out.wall[e_index * out.cells + k] = pw;
     }
     before = s.p.f;
-    ++e_index;
   });
   return out;
 }

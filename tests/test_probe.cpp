@@ -62,6 +62,28 @@ TEST(EffectPower, SharesAddUpToEachCellsTotalPower) {
   EXPECT_EQ(sim.state().p.f.squaredNorm(), 0.0);
 }
 
+// The forces at x_n do not depend on the density update (D24), so each
+// effect's share is the same with the half-step density, where continuity is
+// not run with the other rates, as with the lagged one: the columns of
+// `drycell probe` name the effect that did the work.
+TEST(EffectPower, HalfStepDensityFilesEachShareUnderItsEffect) {
+  const Scene sc = mini_dense();
+  Simulation lagged = moving_tissue(sc);
+  Simulation half(lagged.state(), sc.effects_dried);
+  half.half_step_density(true);
+  const EffectPower a = effect_power(lagged, sc.effects_dried, 1e-9);
+  const EffectPower b = effect_power(half, sc.effects_dried, 1e-9);
+  ASSERT_EQ(a.effects, b.effects);
+  int compared = 0;
+  for (size_t e = 0; e < a.effects.size(); ++e)
+    for (int k = 0; k < a.cells; ++k) {
+      EXPECT_EQ(a.fluid_at(e, k), b.fluid_at(e, k)) << a.effects[e] << " cell " << k;
+      EXPECT_EQ(a.wall_at(e, k), b.wall_at(e, k)) << a.effects[e] << " cell " << k;
+      compared += a.fluid_at(e, k) != 0 || a.wall_at(e, k) != 0;
+    }
+  EXPECT_GT(compared, 0);
+}
+
 class PowerIsMinusEnergyRate : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(PowerIsMinusEnergyRate, AlongTheVelocities) {
