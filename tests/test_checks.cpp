@@ -132,6 +132,19 @@ TEST(Checks, ConsistencyNotMeasurableIsInconclusiveNotPass) {
   EXPECT_EQ(find(cs, "consistency", "apple_porous05_quick")->verdict, "FAIL");
 }
 
+// A mass balance that is not a number fails the check (std::max would have
+// passed over it and left the other states' error).
+TEST(Checks, MassBalanceNotANumberFails) {
+  auto runs = healthy();
+  auto cs = run_checks(runs, load_reference(source_path("reference_data")), CheckConfig{});
+  EXPECT_EQ(find(cs, "mass_balance", "apple_porous05_quick")->verdict, "PASS");
+  runs[1].states[0].mass_balance = std::nan("");
+  cs = run_checks(runs, load_reference(source_path("reference_data")), CheckConfig{});
+  const CheckResult* c = find(cs, "mass_balance", "apple_porous05_quick");
+  EXPECT_EQ(c->verdict, "FAIL") << c->measured;
+  EXPECT_NE(c->measured.find("nan"), std::string::npos) << c->measured;
+}
+
 TEST(Checks, ReversedTrendFails) {
   auto runs = healthy();
   for (auto& c : runs)

@@ -102,7 +102,14 @@ void containment(const CheckInput&, const Item& it, Recorder& rec) {
 void mass_balance(const CheckInput& in, const Item& it, Recorder& rec) {
   const CaseRun& c = *it.run;
   double mb = 0;
-  for (const auto& s : c.states) mb = std::max(mb, std::abs(s.mass_balance));
+  for (const auto& s : c.states) {
+    const double e = std::abs(s.mass_balance);
+    if (!std::isfinite(e)) {  // std::max would pass over a NaN; it fails the check instead
+      mb = e;
+      break;
+    }
+    mb = std::max(mb, e);
+  }
   rec.add("mass_balance", "fluid mass = start + integrated transfer", c.name,
           pass_fail(!c.states.empty(), mb <= in.cfg.mass_balance_tol), "max abs error " + fmt(mb), "0",
           fmt(in.cfg.mass_balance_tol),
