@@ -65,7 +65,7 @@ Material load_material(const std::string& path) {
   Section p = top.sub("parameters", true);
   auto pos = [&](const char* k) {
     const double v = p.parameter(k);
-    if (!(v > 0)) p.fail(k, "must be positive (got " + std::to_string(v) + ")");
+    if (!(v > 0)) p.fail(k, "must be positive (got " + value_text(v) + ")");
     return v;
   };
   m.D0 = pos("D0");
@@ -79,7 +79,7 @@ Material load_material(const std::string& path) {
   if (m.a / m.b >= 1.0) p.fail("a", "a/b must be below 1, or the contraction target length reaches zero");
   m.P_T = pos("P_T");
   m.Pi = p.parameter("Pi");
-  if (!(m.Pi < 0)) p.fail("Pi", "the osmotic potential must be negative (got " + std::to_string(m.Pi) + ")");
+  if (!(m.Pi < 0)) p.fail("Pi", "the osmotic potential must be negative (got " + value_text(m.Pi) + ")");
   m.mu = pos("mu");
   m.rho0 = pos("rho0");
   m.L_p = pos("L_p");

@@ -7,6 +7,12 @@
 
 namespace drycell {
 
+std::string value_text(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
 void Section::fail(const std::string& key, const std::string& reason) const {
   throw CaseError{file_, path(key), reason};
 }
@@ -36,7 +42,7 @@ double Section::number(const std::string& key, std::optional<double> fallback) {
 
 double Section::positive(const std::string& key, std::optional<double> fallback) {
   const double v = number(key, fallback);
-  if (!(v > 0)) fail(key, "must be positive (got " + std::to_string(v) + ")");
+  if (!(v > 0)) fail(key, "must be positive (got " + value_text(v) + ")");
   return v;
 }
 
@@ -90,7 +96,7 @@ std::vector<double> Section::numbers(const std::string& key, std::optional<std::
   for (const auto& e : *n->as_array()) {
     if (!e.is_number()) fail(key, "must be an array of numbers");
     const double v = *e.value<double>();
-    if (!std::isfinite(v)) fail(key, "must hold finite numbers (got " + std::to_string(v) + ")");
+    if (!std::isfinite(v)) fail(key, "must hold finite numbers (got " + value_text(v) + ")");
     out.push_back(v);
   }
   return out;

@@ -75,6 +75,11 @@ TEST_F(CaseLimits, WallParticlesPerSideOutsideItsRange) {
            "geometry.wall_particles_per_side", "[2, 100000]");
 }
 
+// A small unphysical value is shown as written, not rounded to "0.000000".
+TEST_F(CaseLimits, TinyNegativeValueIsShownAsWritten) {
+  expect(set_line(tissue_, "relaxation_time", "relaxation_time = -1e-12"), "run.relaxation_time", "got -1e-12");
+}
+
 TEST_F(CaseLimits, TissueIntegersDoNotWrap) {
   expect(set_line(tissue_, "removed_cells", "removed_cells = [4294967304]"), "geometry.removed_cells", "[0, ");
   expect(set_line(tissue_, "removed_cells", "removed_cells = [-1]"), "geometry.removed_cells", "got -1");
