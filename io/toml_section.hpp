@@ -11,13 +11,13 @@
 
 namespace drycell {
 
+// A number as a loader message shows it: %g, so 1e-12 is not "0.000000".
+std::string value_text(double v);
+
 // Reads a TOML file of ours (case, material, study): a missing file, a
 // directory, a file above 1 MiB (not one of ours; reading a huge one would
 // make `check` slow) or invalid TOML is a CaseError naming the file; `what`
 // is the key the message gives for the file itself.
-// A number as a loader message shows it: %g, so 1e-12 is not "0.000000".
-std::string value_text(double v);
-
 toml::table parse_toml_file(const std::string& path, const std::string& what);
 
 // Top-level keys of a file that must each be one of `known`.

@@ -1,4 +1,4 @@
-add_library(drycell_validation STATIC results.cpp reference.cpp checks.cpp runner.cpp report_data.cpp report_pages.cpp
+add_library(drycell_validation STATIC results.cpp reference.cpp checks.cpp runner.cpp profile.cpp report_data.cpp report_pages.cpp
   readings.cpp
   checks/verdict.cpp checks/case_set.cpp checks/measures.cpp checks/units.cpp checks/health.cpp checks/literature.cpp
   checks/claims.cpp

@@ -41,6 +41,9 @@ struct CheckConfig {
 };
 
 std::vector<CheckResult> run_checks(const std::vector<CaseRun>& runs, const Reference& ref, const CheckConfig& cfg);
+// The check groups a profile's [checks] required may name (cases of the
+// other reading get "<group>_other_reading", never required).
+const std::vector<std::string>& check_groups();
 
 // A claim's noise margin: twice the combined standard error of the two
 // means compared (cells or pores of each tissue: about 95 %), or the change

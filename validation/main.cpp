@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <thread>
-#include <toml++/toml.h>
 
 #include <fstream>
 #include <iterator>
@@ -16,6 +15,7 @@
 #include "validation/accuracy/accuracy_study.hpp"
 #include "checks.hpp"
 #include "io/scene.hpp"
+#include "profile.hpp"
 #include "report_data.hpp"
 #include "runner.hpp"
 
@@ -40,45 +40,25 @@ int main(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   try {
     const std::string pfile = fs::exists(profile) ? profile : root + "/validation/profiles/" + profile + ".toml";
-    if (!fs::exists(pfile)) throw drycell::CaseError{pfile, "profile", "file not found"};
-    toml::table t;
-    try {
-      t = toml::parse_file(pfile);
-    } catch (const toml::parse_error& e) {
-      throw drycell::CaseError{pfile, "line " + std::to_string(e.source().begin.line), std::string(e.description())};
-    }
-    const std::string name = t["profile"]["name"].value_or(std::string(profile));
-    const std::string desc = t["profile"]["description"].value_or(std::string());
+    const Profile prof = load_profile(pfile, root, profile);
+    const std::string& name = prof.name;
+    const std::string& desc = prof.description;
     std::vector<CaseRun> runs;
-    const toml::array* list = t["cases"]["list"].as_array();
-    if (!list || list->empty()) throw drycell::CaseError{pfile, "cases.list", "missing or empty"};
-    for (const auto& e : *list) {
-      if (!e.is_string()) throw drycell::CaseError{pfile, "cases.list", "entries must be case file paths"};
+    for (const auto& c : prof.cases) {
       CaseRun r;
-      r.case_file = *e.value<std::string>();
+      r.case_file = c;
       runs.push_back(r);
     }
     CheckConfig cfg;
-    if (const toml::array* req = t["checks"]["required"].as_array())
-      for (const auto& e : *req) cfg.required.insert(e.value_or(std::string()));
-    if (const toml::node* jr = t["checks"]["judged_reading"].node()) {
-      const auto v = jr->value<std::string>();
-      if (!v || (*v != "turgor_controlled" && *v != "prescribed_moisture"))
-        throw drycell::CaseError{pfile, "checks.judged_reading",
-                                 "must be \"turgor_controlled\" or \"prescribed_moisture\""};
-      cfg.judged_reading = *v;
-    }
+    cfg.required = prof.required;
+    cfg.judged_reading = prof.judged_reading;
 
     RunnerOptions ro;
     ro.drycell = build + "/app/drycell";
     ro.root = root;
     ro.runs_dir = root + "/runs/validation/" + name;
     ro.jobs = jobs;
-    if (const toml::node* lo = t["cases"]["lowest_state"].node()) {
-      const auto v = lo->value<double>();
-      if (!v || !(*v > 0 && *v <= 1)) throw drycell::CaseError{pfile, "cases.lowest_state", "must be a number in (0, 1]"};
-      ro.lowest_state = *v;
-    }
+    ro.lowest_state = prof.lowest_state;
     if (!fs::exists(ro.drycell)) throw drycell::CaseError{ro.drycell, "--build", "drycell program not found"};
     run_cases(runs, ro);
     // The accuracy-cost study the profile names (bench/accuracy/*.toml); its
@@ -86,7 +66,7 @@ int main(int argc, char** argv) {
     std::string accuracy_md;
     std::vector<Figure> accuracy_figures;
     const std::string data_dir = root + "/reports/out/" + name + "/data";
-    if (auto st = t["accuracy"]["study"].value<std::string>()) {
+    if (const auto& st = prof.accuracy_study) {
       const auto spec = drycell::accuracy::load_study(root + "/" + *st);
       drycell::accuracy::StudyOptions so;
       so.root = root, so.drycell = ro.drycell, so.jobs = jobs;

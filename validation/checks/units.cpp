@@ -99,4 +99,12 @@ std::vector<CheckResult> run_checks(const std::vector<CaseRun>& all_runs, const 
   return out;
 }
 
+const std::vector<std::string>& check_groups() {
+  // Every group a unit records (test Profile.CheckGroupsNameEveryGroupTheChecksRecord).
+  static const std::vector<std::string> groups = {
+      "consistency", "fluid_order", "equilibrium", "containment", "mass_balance", "moisture", "moisture_turgor",
+      "trend",       "fresh_shape", "endpoint",    "curve",       "claim"};
+  return groups;
+}
+
 }  // namespace drycell::validation

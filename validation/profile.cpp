@@ -1,0 +1,64 @@
+#include "profile.hpp"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "checks.hpp"
+#include "io/toml_section.hpp"
+
+namespace drycell::validation {
+namespace fs = std::filesystem;
+
+Profile load_profile(const std::string& path, const std::string& root, const std::string& fallback_name) {
+  const toml::table t = parse_toml_file(path, "profile");
+  reject_unknown_keys(t, path, {"profile", "cases", "checks", "accuracy"});
+  Profile p;
+  p.file = path;
+  Section top(&t, path, "");
+
+  Section head = top.sub("profile", false);
+  p.name = head.text("name", fallback_name);
+  p.description = head.text("description", std::string());
+  head.finish();
+
+  Section cases = top.sub("cases", true);
+  p.cases = cases.texts("list");
+  if (p.cases.empty()) cases.fail("list", "missing or empty");
+  std::set<std::string> seen;
+  for (const auto& c : p.cases) {
+    // Two runs of one case would share its run folder.
+    if (!seen.insert(fs::path(c).lexically_normal().string()).second) cases.fail("list", "case " + c + " listed twice");
+    if (!fs::exists(root + "/" + c)) cases.fail("list", "case " + c + " not found under " + root);
+  }
+  if (cases.present("lowest_state")) {
+    p.lowest_state = cases.number("lowest_state");
+    if (!(p.lowest_state > 0 && p.lowest_state <= 1)) cases.fail("lowest_state", "must be a number in (0, 1]");
+  }
+  cases.finish();
+
+  Section checks = top.sub("checks", false);
+  if (checks.present("required")) {
+    const auto& known = check_groups();
+    for (const auto& g : checks.texts("required")) {
+      if (std::find(known.begin(), known.end(), g) == known.end()) {
+        std::string list;
+        for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+        checks.fail("required", "unknown check group '" + g + "' (one of: " + list + ")");
+      }
+      p.required.insert(g);
+    }
+  }
+  p.judged_reading = checks.choice("judged_reading", {"turgor_controlled", "prescribed_moisture"},
+                                   std::string("turgor_controlled"));
+  checks.finish();
+
+  Section acc = top.sub("accuracy", false);
+  if (acc.present("study")) {
+    p.accuracy_study = acc.text("study");
+    if (!fs::exists(root + "/" + *p.accuracy_study)) acc.fail("study", "file " + *p.accuracy_study + " not found");
+  }
+  acc.finish();
+  return p;
+}
+
+}  // namespace drycell::validation
