@@ -110,6 +110,20 @@ Material load_material(const std::string& path) {
   return m;
 }
 
+std::string drying_states_problem(const std::vector<double>& states) {
+  if (states.empty() || states.front() != 1.0)
+    return "must start with 1.0, the fresh state that is the reference of the dried ones";
+  for (size_t k = 1; k < states.size(); ++k)
+    if (!(states[k] > 0 && states[k] < states[k - 1])) return "must decrease and stay above 0 (X/X0 in (0, 1])";
+  // Each state writes OUT/state_<X with two decimals>: two states in one
+  // folder would overwrite each other's results.
+  for (size_t k = 1; k < states.size(); ++k)
+    if (state_folder_name(states[k]) == state_folder_name(states[k - 1]))
+      return "X/X0 = " + value_text(states[k]) + " would share the folder " + state_folder_name(states[k]) +
+             " with the state before it; states must differ in their first two decimals";
+  return "";
+}
+
 Scene load_scene(const std::string& case_path, const LoadOptions& opt) {
   const toml::table root = parse_toml_file(case_path, "case");
   Section top(&root, case_path, "");
@@ -165,17 +179,7 @@ Scene load_scene(const std::string& case_path, const LoadOptions& opt) {
 
   Section d = top.sub("drying", true);
   sc.states = d.numbers("states");
-  require(!sc.states.empty() && sc.states.front() == 1.0, d, "states",
-          "must start with 1.0, the fresh state that is the reference of the dried ones");
-  for (size_t k = 1; k < sc.states.size(); ++k)
-    require(sc.states[k] > 0 && sc.states[k] < sc.states[k - 1], d, "states",
-            "must decrease and stay above 0 (X/X0 in (0, 1])");
-  // Each state writes OUT/state_<X with two decimals>: two states in one
-  // folder would overwrite each other's results.
-  for (size_t k = 1; k < sc.states.size(); ++k)
-    require(state_folder_name(sc.states[k]) != state_folder_name(sc.states[k - 1]), d, "states",
-            "X/X0 = " + std::to_string(sc.states[k]) + " would share the folder " + state_folder_name(sc.states[k]) +
-                " with the state before it; states must differ in their first two decimals");
+  if (const std::string why = drying_states_problem(sc.states); !why.empty()) d.fail("states", why);
   const std::string reading = d.choice("reading", {"turgor_controlled", "prescribed_moisture"}, "turgor_controlled");
   sc.drying.reading = reading == "turgor_controlled" ? DryingReading::TurgorControlled
                                                      : DryingReading::PrescribedMoisture;

@@ -53,6 +53,9 @@ struct CaseError {
 };
 
 Scene load_scene(const std::string& case_path, const LoadOptions& opt = {});
+// Why a list of dryness states is not a sweep ("" when it is): the loader's
+// rule for [drying] states, shared with the study files that set them.
+std::string drying_states_problem(const std::vector<double>& states);
 
 // What the drying sweep (model/sweep.hpp) reads of a scene.
 SweepPlan sweep_plan(const Scene& sc);

@@ -201,6 +201,9 @@ TEST(StudyPlan, BadStudiesNameTheKey) {
   EXPECT_NE(study_error("[[parameter]]\nname = \"nonsense\"\nvalues = [1.0]\n").find("nonsense"), std::string::npos);
   EXPECT_EQ(study_error("[[parameter]]\nname = \"a\"\n").rfind("parameter[0].values", 0), 0u);
   EXPECT_EQ(study_error("[sensitivity]\nlevels = [\"x\"]\n").rfind("sensitivity.levels", 0), 0u);
+  // The study's own key, not a generated case file's.
+  EXPECT_EQ(study_error("states = [0.9, 1.0]\n").rfind("study.states: must start with 1.0", 0), 0u);
+  EXPECT_EQ(study_error("states = [1.0, 0.9, 0.95]\n").rfind("study.states: must decrease", 0), 0u);
 }
 
 TEST(StudyEngine, SlurmResourcesFromCaseSize) {

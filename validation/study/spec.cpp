@@ -44,6 +44,8 @@ StudySpec load_study_file(const std::string& path) {
     s.base_cases = st.texts("base");
     if (s.base_cases.empty()) st.fail("base", "list at least one base case file");
     s.states = st.numbers("states", std::vector<double>{});
+    if (!s.states.empty())
+      if (const std::string why = drying_states_problem(s.states); !why.empty()) st.fail("states", why);
     s.seed = static_cast<uint64_t>(st.integer("seed", std::nullopt, 0));
     s.seconds_per_particle_state = st.positive("seconds_per_particle_state", 0.025);
     st.finish();
