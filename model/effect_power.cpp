@@ -21,6 +21,7 @@ EffectPower effect_power(const Simulation& sim, const std::vector<std::string>& 
     // (continuity, which exerts no force) are not run here, and a counter
     // would file every later effect's power under its predecessor's name.
     const size_t e_index = std::find(out.effects.begin(), out.effects.end(), e.name()) - out.effects.begin();
+    if (e_index == out.effects.size()) return;  // not a listed rate effect (cannot happen: the list is the copy's)
     for (int k = 0; k < out.cells; ++k) {
       const Cell& c = s.cells[k];
       double pf = 0, pw = 0;

@@ -139,5 +139,34 @@ TEST(Cli, RunnerContinuesAnInterruptedRunFromItsCheckpoint) {
   fs::remove_all(dir);
 }
 
+// Two case files of one [case] name would share one run folder (one worker
+// would empty it under the other): refused before anything runs.
+TEST(Cli, RunnerRefusesTwoCasesOfOneName) {
+  const fs::path dir = test::fresh_temp_dir("runner_same_name");
+  fs::create_directories(dir / "cases");
+  std::string text = read_text(test::source_path("cases/single_cell/apple_x03_coarse.toml"));
+  const std::string rel = "\"../materials/apple.toml\"";
+  text.replace(text.find(rel), rel.size(), "\"" + test::source_path("cases/materials/apple.toml") + "\"");
+  std::ofstream(dir / "cases" / "a.toml") << text;
+  std::ofstream(dir / "cases" / "b.toml") << text;
+  validation::RunnerOptions ro;
+  ro.drycell = DRYCELL_BINARY;
+  ro.root = dir.string();
+  ro.runs_dir = (dir / "runs").string();
+  std::vector<validation::CaseRun> runs(2);
+  runs[0].case_file = "cases/a.toml";
+  runs[1].case_file = "cases/b.toml";
+  try {
+    validation::run_cases(runs, ro);
+    ADD_FAILURE() << "two cases of one name were run";
+  } catch (const CaseError& e) {
+    EXPECT_NE(e.what().find("b.toml: case.name: 'apple_x03_coarse' is also the name of cases/a.toml"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir / "runs"));
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace drycell

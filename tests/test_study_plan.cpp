@@ -3,8 +3,11 @@
 // material copies of a parameter axis, and input errors that name the key.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 
 #include "helpers.hpp"
@@ -219,6 +222,72 @@ TEST(StudyEngine, SlurmResourcesFromCaseSize) {
   EXPECT_EQ(b.cpus, 2);
   EXPECT_EQ(b.time_min, 900);  // 36000 s x 3 / 60 / 2 cpus
   EXPECT_GT(b.mem_mb, a.mem_mb);
+}
+
+// The array task's script (task.sh) without Slurm: a task killed at its time
+// limit (checkpoint and key left) is continued with --resume in its folder; a
+// folder of another key, or whose continued run failed, starts over; a stale
+// exit code never outlives the task that wrote it.
+TEST(StudyEngine, TaskScriptContinuesAKilledTaskAndStartsOverOtherwise) {
+  const fs::path dir = test::fresh_temp_dir("drycell_task_script");
+  fs::create_directories(dir);
+  const fs::path script = dir / "task.sh", fake = dir / "fake.sh", calls = dir / "calls.txt", list = dir / "tasks.txt";
+  const fs::path folder = dir / "run";
+  std::ofstream(script) << task_script();
+  std::ofstream(fake) << "#!/bin/bash\necho \"$*\" >> '" << calls.string() << "'\nexit ${FAKE_RC:-0}\n";
+  fs::permissions(script, fs::perms::owner_all);
+  fs::permissions(fake, fs::perms::owner_all);
+  const std::string key = "0123abcd lowest_state 0.300000";
+  std::ofstream(list) << folder.string() << "\t" << key << "\t'" << fake.string() << "' run case.toml\n";
+  auto task = [&](int rc) {
+    const std::string cmd = "SLURM_ARRAY_TASK_ID=0 FAKE_RC=" + std::to_string(rc) + " bash '" + script.string() +
+                            "' '" + list.string() + "' > /dev/null 2>&1";
+    const int st = std::system(cmd.c_str());
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  };
+  auto last_call = [&] {
+    std::ifstream in(calls);
+    std::string line, last;
+    while (std::getline(in, line)) last = line;
+    return last;
+  };
+  auto text = [](const fs::path& p) {
+    std::ifstream in(p);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  auto killed = [&](const std::string& started_with) {  // what a task killed mid-run leaves
+    fs::remove(folder / "input.key");
+    std::ofstream(folder / "checkpoint.bin") << "x";
+    std::ofstream(folder / "input.key.partial") << started_with;
+    std::ofstream(folder / "exit_code") << "3\n";  // an earlier attempt's
+    std::ofstream(folder / "kept.txt") << "from the first attempt";
+  };
+
+  EXPECT_EQ(task(0), 0);  // a first run: a fresh folder, no --resume, the key written last
+  EXPECT_EQ(last_call().find("--resume"), std::string::npos) << last_call();
+  EXPECT_EQ(text(folder / "input.key"), key);
+  EXPECT_FALSE(fs::exists(folder / "input.key.partial"));
+
+  killed(key);
+  EXPECT_EQ(task(0), 0);  // continued in its folder
+  EXPECT_NE(last_call().find("--resume"), std::string::npos) << last_call();
+  EXPECT_TRUE(fs::exists(folder / "kept.txt"));
+  EXPECT_EQ(text(folder / "exit_code"), "0\n");
+  EXPECT_EQ(text(folder / "input.key"), key);
+
+  killed(key);
+  EXPECT_EQ(task(3), 3);  // the continued run fails: it forgets its key ...
+  EXPECT_FALSE(fs::exists(folder / "input.key.partial"));
+  EXPECT_EQ(text(folder / "exit_code"), "3\n");
+  EXPECT_EQ(task(0), 0);  // ... and the next attempt starts over
+  EXPECT_EQ(last_call().find("--resume"), std::string::npos) << last_call();
+  EXPECT_FALSE(fs::exists(folder / "kept.txt"));
+
+  killed("another key");
+  EXPECT_EQ(task(0), 0);  // started with other inputs: starts over
+  EXPECT_EQ(last_call().find("--resume"), std::string::npos) << last_call();
+  EXPECT_FALSE(fs::exists(folder / "kept.txt"));
+  fs::remove_all(dir);
 }
 
 TEST(StudyEngine, ReadsSlurmKeyValueLines) {

@@ -82,6 +82,14 @@ void run_cases(std::vector<CaseRun>& runs, const RunnerOptions& opt) {
     r.reused = results_current(r.folder, keys[k]);
     if (!r.reused) todo.push_back(k);
   }
+  // Run folders are named by [case] name: two cases of one name would share
+  // one, and one worker would empty it under the other.
+  for (size_t a = 0; a < runs.size(); ++a)
+    for (size_t b = a + 1; b < runs.size(); ++b)
+      if (runs[a].folder == runs[b].folder)
+        throw CaseError{opt.root + "/" + runs[b].case_file, "case.name",
+                        "'" + runs[b].name + "' is also the name of " + runs[a].case_file + ": their runs would share " +
+                            runs[a].folder};
   // Largest cases first, so the small ones fill the tail and no core idles.
   std::stable_sort(todo.begin(), todo.end(), [&](size_t a, size_t b) { return cost[a] > cost[b]; });
   std::atomic<size_t> next{0};
@@ -107,6 +115,10 @@ void run_cases(std::vector<CaseRun>& runs, const RunnerOptions& opt) {
         // 1: a state did not reach equilibrium; the checks judge it. The key is
         // written last, so an interrupted run is never reused.
         std::ofstream(r.folder + "/input.key") << keys[k];
+        fs::remove(r.folder + "/" + kPartialKeyFile);
+      } else if (resume) {
+        // A continued run that failed (a damaged checkpoint, a full disk)
+        // forgets its key: the next run starts over instead of failing again.
         fs::remove(r.folder + "/" + kPartialKeyFile);
       }
       std::lock_guard<std::mutex> lock(io);

@@ -40,7 +40,8 @@ void consistency(const CheckInput& in, const Item& it, Recorder& rec) {
                     : !unmeasured.empty()        ? Verdict::Inconclusive
                                                  : Verdict::Pass;
   rec.add("consistency", "SPH zeroth-order consistency error per cell and state", c.name, v,
-          "worst " + fmt(worst) + " (" + where + ")" + unmeasured, "0", "+-" + fmt(in.cfg.consistency_tol),
+          (n > 0 ? "worst " + fmt(worst) + " (" + where + ")" : std::string("no cell measurable")) + unmeasured, "0",
+          "+-" + fmt(in.cfg.consistency_tol),
           "paper keeps it within +-3 %; measure: mean over fluid particles with full kernel support of sum V W - 1",
           worst);
 }

@@ -46,9 +46,13 @@ line="$(sed -n "$((SLURM_ARRAY_TASK_ID + 1))p" "$1")"
 IFS=$'\t' read -r folder key cmd <<<"$line"
 # A task killed at its time limit left a checkpoint: the next submission
 # continues it (same key, same result bit for bit); anything else starts over.
+# A continued run that fails (a damaged checkpoint, a full disk) forgets its
+# key, so the submission after it starts over instead of failing again.
 if [ -f "$folder/checkpoint.bin" ] && [ "$(cat "$folder/input.key.partial" 2>/dev/null)" = "$key" ]; then
+  rm -f "$folder/exit_code"
   bash -c "$cmd --resume" >>"$folder/log.txt" 2>&1
   rc=$?
+  [ "$rc" -le 1 ] || rm -f "$folder/input.key.partial"
 else
   rm -rf "$folder" && mkdir -p "$folder" || exit 3
   printf '%s' "$key" >"$folder/input.key.partial"
@@ -164,6 +168,8 @@ std::string now_text() {
 }
 
 }  // namespace
+
+const char* task_script() { return kTaskScript; }
 
 Resources resources_for(const PlannedRun& r, const SlurmSpec& s) {
   Resources res;

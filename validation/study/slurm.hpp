@@ -24,6 +24,9 @@ struct Resources {
 // From the case size: threads for large cases, memory from the particle
 // count, time from the plan's estimate times the study's safety factor.
 Resources resources_for(const PlannedRun& r, const SlurmSpec& s);
+// The bash script one array task runs (task.sh): line SLURM_ARRAY_TASK_ID + 1
+// of its task list ($1) is folder<TAB>key<TAB>command. Exposed for its test.
+const char* task_script();
 
 // One line of `scontrol -o show job`, or of the jobcomp/filetxt log, as key -> value.
 std::map<std::string, std::string> parse_key_values(const std::string& line);
