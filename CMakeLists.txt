@@ -21,14 +21,6 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 
-# The git revision is written into every summary.json (provenance: io/provenance.hpp).
-execute_process(COMMAND git describe --always --dirty --abbrev=12
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE DRYCELL_GIT_REV
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT DRYCELL_GIT_REV)
-  set(DRYCELL_GIT_REV "unknown")
-endif()
-
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 # make sanitize (build-sanitize/): the same optimised code with AddressSanitizer

@@ -11,4 +11,14 @@ endif()
 string(STRIP "${DRYCELL_CXX_FLAGS}" DRYCELL_CXX_FLAGS)
 set(DRYCELL_BUILD_FLAGS "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_BUILD_TYPE}: ${DRYCELL_CXX_FLAGS}")
 set_source_files_properties(provenance.cpp PROPERTIES COMPILE_DEFINITIONS
-  "DRYCELL_GIT_REV=\"${DRYCELL_GIT_REV}\";DRYCELL_BUILD_FLAGS=\"${DRYCELL_BUILD_FLAGS}\"")
+  "DRYCELL_BUILD_FLAGS=\"${DRYCELL_BUILD_FLAGS}\"")
+# The git revision is written into every summary.json: read at build time,
+# not configure time, so a build after a commit names that commit.
+set(DRYCELL_GIT_REV_HEADER ${CMAKE_BINARY_DIR}/generated/drycell_git_revision.hpp)
+add_custom_target(drycell_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${DRYCELL_GIT_REV_HEADER}
+          -P ${CMAKE_SOURCE_DIR}/cmake/git_revision.cmake
+  BYPRODUCTS ${DRYCELL_GIT_REV_HEADER}
+  COMMENT "" VERBATIM)
+add_dependencies(drycell_io drycell_git_revision)
+target_include_directories(drycell_io PRIVATE ${CMAKE_BINARY_DIR}/generated)

@@ -1,9 +1,9 @@
 #include "provenance.hpp"
 
-// Set by io/CMakeLists.txt on this file only: a new revision recompiles one file.
-#ifndef DRYCELL_GIT_REV
-#define DRYCELL_GIT_REV "unknown"
-#endif
+// The revision comes from a header written at every build
+// (cmake/git_revision.cmake); the flags from io/CMakeLists.txt, on this file
+// only. A new revision recompiles this one file.
+#include "drycell_git_revision.hpp"
 #ifndef DRYCELL_BUILD_FLAGS
 #define DRYCELL_BUILD_FLAGS "unknown"
 #endif
