@@ -132,6 +132,27 @@ TEST(Checks, ConsistencyNotMeasurableIsInconclusiveNotPass) {
   EXPECT_EQ(find(cs, "consistency", "apple_porous05_quick")->verdict, "FAIL");
 }
 
+// A state stopped at the physical limit (D32) is not a result: its fluid,
+// however disordered, is named and not judged; the states before it are.
+TEST(Checks, PhysicalLimitStateIsNotJudgedForConsistency) {
+  auto runs = healthy();
+  for (auto& st : runs[1].states) st.cell_nearest_ratio = {0.85, 0.82};
+  StateRow& last = runs[1].states.back();
+  last.equilibrium = false;
+  last.stop_reason = "physical_limit";
+  last.cell_consistency = {0.31, std::nan("")};
+  last.cell_nearest_ratio = {0.002, 0.002};
+  const auto cs = run_checks(runs, load_reference(source_path("reference_data")), CheckConfig{});
+  const CheckResult* c = find(cs, "consistency", "apple_porous05_quick");
+  EXPECT_EQ(c->verdict, "PASS") << c->measured;
+  EXPECT_NE(c->measured.find("X/X0=0.3 stopped at the physical limit, not judged"), std::string::npos) << c->measured;
+  EXPECT_EQ(find(cs, "fluid_order", "apple_porous05_quick")->verdict, "PASS");
+  runs[1].states[1].cell_consistency = {0.001, 0.05};  // an equilibrium state outside 3 % still fails
+  EXPECT_EQ(find(run_checks(runs, load_reference(source_path("reference_data")), CheckConfig{}), "consistency",
+                 "apple_porous05_quick")->verdict,
+            "FAIL");
+}
+
 // A mass balance that is not a number fails the check (std::max would have
 // passed over it and left the other states' error).
 TEST(Checks, MassBalanceNotANumberFails) {

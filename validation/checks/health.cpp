@@ -13,7 +13,15 @@ void consistency(const CheckInput& in, const Item& it, Recorder& rec) {
   double worst = 0;
   std::string where = "-", unmeasured;
   int n = 0;
+  std::string limit;
   for (const auto& s : c.states) {
+    // A state stopped at the physical limit (D32) never reached its
+    // equilibrium: its fluid is not a result to judge (the equilibrium check
+    // names the limit).
+    if (s.stop_reason == "physical_limit") {
+      limit = "; X/X0=" + fmt(s.x_nominal) + " stopped at the physical limit, not judged";
+      continue;
+    }
     int missing = 0;
     for (size_t k = 0; k < s.cell_consistency.size(); ++k) {
       if (!std::isfinite(s.cell_consistency[k])) {
@@ -40,7 +48,8 @@ void consistency(const CheckInput& in, const Item& it, Recorder& rec) {
                     : !unmeasured.empty()        ? Verdict::Inconclusive
                                                  : Verdict::Pass;
   rec.add("consistency", "SPH zeroth-order consistency error per cell and state", c.name, v,
-          (n > 0 ? "worst " + fmt(worst) + " (" + where + ")" : std::string("no cell measurable")) + unmeasured, "0",
+          (n > 0 ? "worst " + fmt(worst) + " (" + where + ")" : std::string("no cell measurable")) + unmeasured + limit,
+          "0",
           "+-" + fmt(in.cfg.consistency_tol),
           "paper keeps it within +-3 %; measure: mean over fluid particles with full kernel support of sum V W - 1",
           worst);
@@ -53,10 +62,12 @@ void fluid_order(const CheckInput& in, const Item& it, Recorder& rec) {
   const CaseRun& c = *it.run;
   double worst = INFINITY;
   std::string where = "-";
-  for (const auto& s : c.states)
+  for (const auto& s : c.states) {
+    if (s.stop_reason == "physical_limit") continue;  // not a result (see consistency)
     for (size_t k = 0; k < s.cell_nearest_ratio.size(); ++k)
       if (s.cell_nearest_ratio[k] < worst)
         worst = s.cell_nearest_ratio[k], where = "X/X0=" + fmt(s.x_nominal) + " cell " + std::to_string(k);
+  }
   rec.add("fluid_order", "fluid not clumped: nearest-neighbour distance over spacing, per cell and state", c.name,
           pass_fail(std::isfinite(worst), worst >= in.cfg.nearest_ratio_min), "lowest " + fmt(worst) + " (" + where + ")",
           ">= " + fmt(in.cfg.nearest_ratio_min), "cell mean",

@@ -52,7 +52,8 @@ struct Series {
   const CaseRun *lo = nullptr, *hi = nullptr;  // least and most porous
   double x = -1;
   bool dried() const { return x > 0 && x < 1; }
-  std::string at() const { return "at X/X0=" + fmt(x); }
+  // x < 0: no state the series shares (no tissue of that kind ran).
+  std::string at() const { return x < 0 ? "(no common dried state)" : "at X/X0=" + fmt(x); }
 };
 Series series_of(const std::vector<CaseRun>& runs, const std::string& material);
 
