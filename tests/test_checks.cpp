@@ -166,6 +166,26 @@ TEST(Checks, MassBalanceNotANumberFails) {
   EXPECT_NE(c->measured.find("nan"), std::string::npos) << c->measured;
 }
 
+// An end point extrapolated below the moisture where the model stopped at
+// its physical limit says so beside the number.
+TEST(Checks, EndpointBeyondThePhysicalLimitIsNamed) {
+  auto runs = healthy();
+  for (auto& c : runs) {
+    StateRow lim = c.states.back();
+    lim.x_nominal = 0.2, lim.x_measured = 0.25, lim.equilibrium = false, lim.stop_reason = "physical_limit";
+    c.states.push_back(lim);
+  }
+  const auto cs = run_checks(runs, load_reference(source_path("reference_data")), CheckConfig{});
+  int named = 0;
+  for (const auto& c : cs)
+    if (c.group == "endpoint" && c.measured.find("extrapolated") != std::string::npos) {
+      EXPECT_NE(c.measured.find("[beyond the model's physical limit at measured X/X0 0.25]"), std::string::npos)
+          << c.measured;
+      ++named;
+    }
+  EXPECT_GT(named, 0);
+}
+
 TEST(Checks, ReversedTrendFails) {
   auto runs = healthy();
   for (auto& c : runs)

@@ -98,6 +98,11 @@ void endpoint(const CheckInput& in, const Item& it, Recorder& rec) {
       verdicts.push_back(std::abs(e.value - p.value) <= in.cfg.endpoint_band ? Verdict::Pass : Verdict::Fail);
       measured += (measured.empty() ? "" : "; ") + c->variant + " " + fmt(e.value, 3) +
                   (e.extrapolated ? " (extrapolated from X/X0 " + fmt(e.from_x, 3) + ")" : "");
+      // Extrapolated past the moisture the model could no longer hold (D32):
+      // the reader is told the model's own answer there.
+      for (const auto& s : c->states)
+        if (e.extrapolated && s.stop_reason == "physical_limit" && p.x < s.x_measured)
+          measured += " [beyond the model's physical limit at measured X/X0 " + fmt(s.x_measured, 3) + "]";
     }
     rec.add("endpoint", p.quantity + " at X/X0=" + fmt(p.x) + " against " + p.source, p.material + " " + scene,
             combine(verdicts), measured.empty() ? "no equilibrium states" : measured, fmt(p.value) + " (" + p.kind + ")",
