@@ -168,5 +168,28 @@ TEST(Cli, RunnerRefusesTwoCasesOfOneName) {
   fs::remove_all(dir);
 }
 
+// A folder name with a single quote in it (it's) runs like any other: the
+// runner quotes every word it hands the shell.
+TEST(Cli, RunnerRunsFromAPathWithAQuote) {
+  const fs::path dir = test::fresh_temp_dir("runner it's quoted");
+  fs::create_directories(dir / "cases");
+  std::string text = read_text(test::source_path("cases/single_cell/apple_x03_coarse.toml"));
+  const std::string rel = "\"../materials/apple.toml\"";
+  text.replace(text.find(rel), rel.size(), "\"" + test::source_path("cases/materials/apple.toml") + "\"");
+  std::ofstream(dir / "cases" / "a.toml") << text;
+  validation::RunnerOptions ro;
+  ro.drycell = DRYCELL_BINARY;
+  ro.root = dir.string();
+  ro.runs_dir = (dir / "runs").string();
+  ro.lowest_state = 0.5;
+  std::vector<validation::CaseRun> runs(1);
+  runs[0].case_file = "cases/a.toml";
+  validation::run_cases(runs, ro);
+  EXPECT_EQ(runs[0].exit_code, 0);
+  EXPECT_EQ(runs[0].states.size(), 1u);
+  EXPECT_EQ(validation::shell_quote("it's"), "'it'\\''s'");
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace drycell

@@ -18,9 +18,15 @@
 namespace drycell::validation {
 namespace fs = std::filesystem;
 
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
 namespace {
 
-std::string quote(const std::string& s) { return "'" + s + "'"; }
+std::string quote(const std::string& s) { return shell_quote(s); }
 
 }  // namespace
 

@@ -38,6 +38,8 @@ bool results_current(const std::string& folder, const std::string& key);
 // run) and the checkpoint it left ([run] checkpoint_interval). A run started
 // with other inputs, or killed before its first checkpoint, starts again.
 bool run_resumable(const std::string& folder, const std::string& key);
+// A word for sh: single-quoted, a ' inside written '\'' (a path may hold one).
+std::string shell_quote(const std::string& s);
 // The command that runs one case into FOLDER (no redirection). Every engine
 // runs exactly this, so results do not depend on where a case ran.
 std::string drycell_command(const RunnerOptions& opt, const std::string& case_path, const std::string& folder,

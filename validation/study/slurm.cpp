@@ -32,11 +32,7 @@ std::pair<std::string, int> shell(const std::string& cmd) {
   return {out, WIFEXITED(st) ? WEXITSTATUS(st) : 128};
 }
 
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
+std::string quote(const std::string& s) { return validation::shell_quote(s); }
 
 const char* kTaskScript = R"SH(#!/bin/bash
 # One task of a DryCell study array (written by drycell-study). Line
