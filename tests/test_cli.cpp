@@ -5,9 +5,9 @@
 
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <string>
 
+#include "case_text.hpp"
 #include "helpers.hpp"
 #include "validation/runner.hpp"
 
@@ -71,11 +71,6 @@ TEST(Cli, RunnerPassesTheLowestStateAndKeysReuseOnIt) {
 }
 
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 // An interrupted run (a profile stopped, a Slurm task past its time limit)
 // continues from its checkpoint when its folder was started with the same
 // key, and starts over in an empty folder when not. A stand-in program makes
@@ -118,7 +113,7 @@ TEST(Cli, RunnerContinuesAnInterruptedRunFromItsCheckpoint) {
   EXPECT_EQ(continued.exit_code, 0);
   EXPECT_EQ(continued.states.size(), 1u);
   EXPECT_TRUE(fs::exists(folder / "first_run.txt"));  // the folder was kept, not emptied
-  EXPECT_NE(read_text(calls).find("--resume"), std::string::npos);
+  EXPECT_NE(test::read_text(calls).find("--resume"), std::string::npos);
   EXPECT_FALSE(fs::exists(folder / validation::kPartialKeyFile));  // finished: input.key alone
   EXPECT_TRUE(run().reused);
 
@@ -139,20 +134,31 @@ TEST(Cli, RunnerContinuesAnInterruptedRunFromItsCheckpoint) {
   fs::remove_all(dir);
 }
 
-// Two case files of one [case] name would share one run folder (one worker
-// would empty it under the other): refused before anything runs.
-TEST(Cli, RunnerRefusesTwoCasesOfOneName) {
-  const fs::path dir = test::fresh_temp_dir("runner_same_name");
+// The coarse apple cell (states 1.0, 0.3) as DIR/cases/NAME, its material
+// named by absolute path, and a runner whose root is DIR.
+void write_cell_case(const fs::path& dir, const std::string& name) {
   fs::create_directories(dir / "cases");
-  std::string text = read_text(test::source_path("cases/single_cell/apple_x03_coarse.toml"));
-  const std::string rel = "\"../materials/apple.toml\"";
-  text.replace(text.find(rel), rel.size(), "\"" + test::source_path("cases/materials/apple.toml") + "\"");
-  std::ofstream(dir / "cases" / "a.toml") << text;
-  std::ofstream(dir / "cases" / "b.toml") << text;
+  test::write_text(dir / "cases" / name,
+                   test::edit(test::read_text(test::source_path("cases/single_cell/apple_x03_coarse.toml")),
+                              "\"../materials/apple.toml\"",
+                              "\"" + test::source_path("cases/materials/apple.toml") + "\""));
+}
+
+validation::RunnerOptions runner_rooted_at(const fs::path& dir) {
   validation::RunnerOptions ro;
   ro.drycell = DRYCELL_BINARY;
   ro.root = dir.string();
   ro.runs_dir = (dir / "runs").string();
+  return ro;
+}
+
+// Two case files of one [case] name would share one run folder (one worker
+// would empty it under the other): refused before anything runs.
+TEST(Cli, RunnerRefusesTwoCasesOfOneName) {
+  const fs::path dir = test::fresh_temp_dir("runner_same_name");
+  write_cell_case(dir, "a.toml");
+  write_cell_case(dir, "b.toml");
+  const validation::RunnerOptions ro = runner_rooted_at(dir);
   std::vector<validation::CaseRun> runs(2);
   runs[0].case_file = "cases/a.toml";
   runs[1].case_file = "cases/b.toml";
@@ -172,15 +178,8 @@ TEST(Cli, RunnerRefusesTwoCasesOfOneName) {
 // runner quotes every word it hands the shell.
 TEST(Cli, RunnerRunsFromAPathWithAQuote) {
   const fs::path dir = test::fresh_temp_dir("runner it's quoted");
-  fs::create_directories(dir / "cases");
-  std::string text = read_text(test::source_path("cases/single_cell/apple_x03_coarse.toml"));
-  const std::string rel = "\"../materials/apple.toml\"";
-  text.replace(text.find(rel), rel.size(), "\"" + test::source_path("cases/materials/apple.toml") + "\"");
-  std::ofstream(dir / "cases" / "a.toml") << text;
-  validation::RunnerOptions ro;
-  ro.drycell = DRYCELL_BINARY;
-  ro.root = dir.string();
-  ro.runs_dir = (dir / "runs").string();
+  write_cell_case(dir, "a.toml");
+  validation::RunnerOptions ro = runner_rooted_at(dir);
   ro.lowest_state = 0.5;
   std::vector<validation::CaseRun> runs(1);
   runs[0].case_file = "cases/a.toml";
