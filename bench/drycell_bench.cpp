@@ -67,15 +67,21 @@ struct CaseSpec {
 };
 
 // The tissue whose time to equilibrium is tracked (issue 14 point 5): 17
-// cells, about 40 s of its fresh state in dynamics on the development VM.
-const std::string kEquilibriumCase = "cases/tissue/apple_mini_quick.toml";
+// cells, about 40 s of its fresh state in dynamics on the development VM
+// (the turgor-controlled twin: its fresh state is the default's but for
+// fluid_cohesion and the half-step density).
+const std::string kEquilibriumCase = "cases/turgor/tissue/apple_mini_turgor_quick.toml";
 
+// The step's throughput is measured on the turgor-controlled twins
+// (cases/turgor/): the rows keep their names and their baselines from before
+// the library's default reading became prescribed moisture (2026-12-18); the
+// default's effects differ only by fluid_cohesion and the half-step density.
 const std::vector<CaseSpec>& cases() {
   static const std::vector<CaseSpec> c = {
-      {"apple_fresh_coarse", "cases/single_cell/apple_fresh_coarse.toml", false},
-      {"apple_fresh_paper", "cases/single_cell/apple_fresh_paper.toml", false},
-      {"apple_dense_quick", "cases/tissue/apple_dense_quick.toml", true},
-      {"apple_dense_paper", "cases/tissue/apple_dense_paper.toml", true},
+      {"apple_fresh_coarse", "cases/turgor/single_cell/apple_fresh_turgor_coarse.toml", false},
+      {"apple_fresh_paper", "cases/turgor/single_cell/apple_fresh_turgor_paper.toml", false},
+      {"apple_dense_quick", "cases/turgor/tissue/apple_dense_turgor_quick.toml", true},
+      {"apple_dense_paper", "cases/turgor/tissue/apple_dense_turgor_paper.toml", true},
   };
   return c;
 }

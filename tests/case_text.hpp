@@ -18,6 +18,18 @@ inline std::string read_text(const fs::path& p) {
   return ss.str();
 }
 
+// A turgor-controlled twin (cases/turgor/<scene>/, its material at
+// "../../materials/") as if it lay in cases/<scene>/: the tests write it one
+// folder below a copy of materials/.
+inline std::string turgor_case_text(const fs::path& p) {
+  std::string t = read_text(p);
+  const std::string from = "\"../../materials/", to = "\"../materials/";
+  const size_t at = t.find(from);
+  EXPECT_NE(at, std::string::npos) << p << " names no ../../materials/ file";
+  if (at != std::string::npos) t.replace(at, from.size(), to);
+  return t;
+}
+
 inline void write_text(const fs::path& p, const std::string& t) {
   std::ofstream out(p);
   out << t;

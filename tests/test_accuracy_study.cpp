@@ -22,7 +22,7 @@ const char* kGood = R"([study]
 name = "t"
 [[scene]]
 key = "apple_cell"
-case = "cases/single_cell/apple_x06_coarse.toml"
+case = "cases/turgor/single_cell/apple_x06_turgor_coarse.toml"
 resolutions = [4, 5, 6]
 base_resolution = 5
 )";

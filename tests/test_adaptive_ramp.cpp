@@ -32,7 +32,7 @@ void set_density(State& s, double ratio) {
 
 // The apple coarse cell of the hard cases, under prescribed moisture.
 Scene prescribed_cell(bool adaptive) {
-  Scene sc = load_scene(source_path("cases/single_cell/apple_x03_coarse.toml"));
+  Scene sc = load_scene(source_path("cases/turgor/single_cell/apple_x03_turgor_coarse.toml"));
   sc.states = {1.0, 0.8};
   sc.drying.reading = DryingReading::PrescribedMoisture;
   std::erase(sc.effects_dried, std::string("osmotic_mass_transfer"));
@@ -45,7 +45,7 @@ Scene prescribed_cell(bool adaptive) {
 }  // namespace
 
 TEST(AdaptiveRamp, FixedRampIsTheDefault) {
-  const Scene sc = load_scene(source_path("cases/single_cell/apple_x03_coarse.toml"));
+  const Scene sc = load_scene(source_path("cases/turgor/single_cell/apple_x03_turgor_coarse.toml"));
   EXPECT_FALSE(sc.drying.adaptive());
 }
 

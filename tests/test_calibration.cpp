@@ -21,7 +21,7 @@ StateResult run_fresh(Scene sc, double max_time) {
 }  // namespace
 
 TEST(LeakageTest, PaperStrengthLeaksCalibratedHolds) {
-  Scene sc = load_scene(source_path("cases/single_cell/apple_fresh_coarse.toml"));
+  Scene sc = load_scene(source_path("cases/turgor/single_cell/apple_fresh_turgor_coarse.toml"));
   ASSERT_DOUBLE_EQ(sc.material.lj_calibration, 100.0);
   // Calibrated: 4e-5 s of inflation (with the paper's values a quarter of the
   // fluid was outside within this time: decision D4), nothing escapes.
@@ -35,7 +35,7 @@ TEST(LeakageTest, PaperStrengthLeaksCalibratedHolds) {
 }
 
 TEST(RelaxationDamping, SameEquilibrium) {
-  Scene plain = load_scene(source_path("cases/single_cell/apple_fresh_coarse.toml"));
+  Scene plain = load_scene(source_path("cases/turgor/single_cell/apple_fresh_turgor_coarse.toml"));
   Scene damped = plain;
   damped.effects_fresh.push_back("relaxation_damping");
   damped.relaxation_time = 1e-5;

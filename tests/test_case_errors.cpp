@@ -51,7 +51,7 @@ class CaseErrors : public ::testing::Test {
     fs::create_directories(dir_ / "single_cell");
     material_ = read_text(test::source_path("cases/materials/apple.toml"));
     write_text(dir_ / "materials" / "apple.toml", material_);
-    case_ = read_text(test::source_path("cases/single_cell/apple_fresh_coarse.toml"));
+    case_ = test::turgor_case_text(test::source_path("cases/turgor/single_cell/apple_fresh_turgor_coarse.toml"));
   }
   void TearDown() override { fs::remove_all(dir_); }
 
@@ -90,7 +90,7 @@ class CaseErrors : public ::testing::Test {
 TEST_F(CaseErrors, TheUneditedCopyLoads) {
   // The edits below are the only faults: the copy itself is valid.
   const Scene sc = load_scene(write_case(case_).string());
-  EXPECT_EQ(sc.name, "apple_fresh_coarse");
+  EXPECT_EQ(sc.name, "apple_fresh_turgor_coarse");
   EXPECT_EQ(sc.material.name, "apple");
 }
 

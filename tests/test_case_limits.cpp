@@ -27,8 +27,8 @@ class CaseLimits : public ::testing::Test {
     fs::create_directories(dir_ / "materials");
     fs::create_directories(dir_ / "cases");
     test::write_text(dir_ / "materials" / "apple.toml", test::read_text(test::source_path("cases/materials/apple.toml")));
-    cell_ = test::read_text(test::source_path("cases/single_cell/apple_fresh_coarse.toml"));
-    tissue_ = test::read_text(test::source_path("cases/tissue/apple_mini_quick.toml"));
+    cell_ = test::turgor_case_text(test::source_path("cases/turgor/single_cell/apple_fresh_turgor_coarse.toml"));
+    tissue_ = test::turgor_case_text(test::source_path("cases/turgor/tissue/apple_mini_turgor_quick.toml"));
   }
   void TearDown() override { fs::remove_all(dir_); }
 
@@ -64,7 +64,7 @@ class CaseLimits : public ::testing::Test {
 
 TEST_F(CaseLimits, TheUneditedCopiesLoad) {
   // The edits below are the only faults.
-  EXPECT_EQ(load_scene(write_case(cell_).string()).name, "apple_fresh_coarse");
+  EXPECT_EQ(load_scene(write_case(cell_).string()).name, "apple_fresh_turgor_coarse");
   EXPECT_EQ(load_scene(write_case(tissue_).string()).layout.removed, std::vector<int>{8});
 }
 
@@ -177,8 +177,8 @@ TEST_F(CaseLimits, AllowLargeLiftsTheMemoryLimitOnly) {
 
 TEST_F(CaseLimits, TheEstimateMatchesTheSetUp) {
   // Within 15 % of the particles build_state makes (the fluid lattice's edge is rounded).
-  for (const char* c : {"cases/single_cell/apple_fresh_coarse.toml", "cases/tissue/apple_mini_quick.toml",
-                        "cases/tissue/apple_dense_paper.toml", "cases/single_cell/apple_fresh_paper.toml"}) {
+  for (const char* c : {"cases/turgor/single_cell/apple_fresh_turgor_coarse.toml", "cases/turgor/tissue/apple_mini_turgor_quick.toml",
+                        "cases/turgor/tissue/apple_dense_turgor_paper.toml", "cases/turgor/single_cell/apple_fresh_turgor_paper.toml"}) {
     const Scene sc = load_scene(test::source_path(c));
     const State s = scene_start_state(sc);
     EXPECT_NEAR(sc.size.particles / s.p.size(), 1.0, 0.15) << c;

@@ -46,7 +46,7 @@ std::string sweep_without_wall_time(const fs::path& p) {
 // A single coarse apple cell, fresh then X/X0 = 0.6, with criteria loose
 // enough that both states end within a few thousand steps.
 Scene small_sweep() {
-  Scene sc = load_scene(test::source_path("cases/single_cell/apple_x06_coarse.toml"));
+  Scene sc = load_scene(test::source_path("cases/turgor/single_cell/apple_x06_turgor_coarse.toml"));
   sc.states = {1.0, 0.6};
   sc.stop_on_failure = false;
   sc.run.eq.window = 2e-6;

@@ -30,7 +30,7 @@ int csv_rows(const fs::path& p) {
 
 TEST(Cli, LowestStateRunsOnlyTheUpperStates) {
   const fs::path dir = test::fresh_temp_dir("cli_lowest");
-  const std::string c = test::source_path("cases/single_cell/apple_x03_coarse.toml");  // states [1.0, 0.3]
+  const std::string c = test::source_path("cases/turgor/single_cell/apple_x03_turgor_coarse.toml");  // states [1.0, 0.3]
   EXPECT_EQ(run_cli("run '" + c + "' --quiet --threads 1 --lowest-state 0.5 --out '" + (dir / "a").string() + "'"), 0);
   EXPECT_EQ(csv_rows(dir / "a" / "sweep.csv"), 1);
   EXPECT_TRUE(fs::exists(dir / "a" / "state_1.00" / "summary.json"));
@@ -53,7 +53,7 @@ TEST(Cli, RunnerPassesTheLowestStateAndKeysReuseOnIt) {
   ro.lowest_state = 0.5;
   auto run = [&] {
     std::vector<validation::CaseRun> runs(1);
-    runs[0].case_file = "cases/single_cell/apple_x03_coarse.toml";  // states [1.0, 0.3]
+    runs[0].case_file = "cases/turgor/single_cell/apple_x03_turgor_coarse.toml";  // states [1.0, 0.3]
     validation::run_cases(runs, ro);
     return runs[0];
   };
@@ -98,7 +98,7 @@ TEST(Cli, RunnerContinuesAnInterruptedRunFromItsCheckpoint) {
   ro.keep_going = true;
   auto run = [&] {
     std::vector<validation::CaseRun> runs(1);
-    runs[0].case_file = "cases/single_cell/apple_x03_coarse.toml";
+    runs[0].case_file = "cases/turgor/single_cell/apple_x03_turgor_coarse.toml";
     validation::run_cases(runs, ro);
     return runs[0];
   };
@@ -139,8 +139,8 @@ TEST(Cli, RunnerContinuesAnInterruptedRunFromItsCheckpoint) {
 void write_cell_case(const fs::path& dir, const std::string& name) {
   fs::create_directories(dir / "cases");
   test::write_text(dir / "cases" / name,
-                   test::edit(test::read_text(test::source_path("cases/single_cell/apple_x03_coarse.toml")),
-                              "\"../materials/apple.toml\"",
+                   test::edit(test::read_text(test::source_path("cases/turgor/single_cell/apple_x03_turgor_coarse.toml")),
+                              "\"../../materials/apple.toml\"",
                               "\"" + test::source_path("cases/materials/apple.toml") + "\""));
 }
 
@@ -166,7 +166,7 @@ TEST(Cli, RunnerRefusesTwoCasesOfOneName) {
     validation::run_cases(runs, ro);
     ADD_FAILURE() << "two cases of one name were run";
   } catch (const CaseError& e) {
-    EXPECT_NE(e.what().find("b.toml: case.name: 'apple_x03_coarse' is also the name of cases/a.toml"),
+    EXPECT_NE(e.what().find("b.toml: case.name: 'apple_x03_turgor_coarse' is also the name of cases/a.toml"),
               std::string::npos)
         << e.what();
   }

@@ -174,18 +174,19 @@ std::vector<std::string> registry_names() {
 INSTANTIATE_TEST_SUITE_P(Registry, GoldenEffect, ::testing::ValuesIn(registry_names()),
                          [](const auto& info) { return info.param; });
 
-// A whole short run: the 20 % porous apple tissue (32 cells at 6 a side, over
-// 2000 particles: parallel) through the sweep's state loop for 300 steps
-// of its fresh state, every listed effect, the guard and the detector.
-TEST(GoldenRun, PorousTissueThreeHundredSteps) {
-  Scene sc = load_scene(test::source_path("cases/tissue/apple_porous20_quick.toml"));
+// A whole short run of a library tissue: the 20 % porous apple tissue (32
+// cells at 6 a side, over 2000 particles: parallel) through the sweep's state
+// loop for 300 steps of its fresh state, every listed effect, the guard and
+// the detector.
+void golden_run(const std::string& case_file, const std::string& golden) {
+  Scene sc = load_scene(test::source_path(case_file));
   sc.run.max_steps = 300;
   // The physical dynamics, whatever path the library case settles by (D31):
   // this file pins the equations, not the settle mode.
   sc.fast_settle = false;
-  const std::string head =
-      "# DryCell golden: cases/tissue/apple_porous20_quick.toml, fresh state, 300 steps (tests/test_golden.cpp)\n"
-      "# regenerate: DRYCELL_REGENERATE_GOLDEN=1 build/tests/drycell_tests --gtest_filter='*Golden*'\n";
+  const std::string head = "# DryCell golden: " + case_file +
+                           ", fresh state, 300 steps (tests/test_golden.cpp)\n"
+                           "# regenerate: DRYCELL_REGENERATE_GOLDEN=1 build/tests/drycell_tests --gtest_filter='*Golden*'\n";
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
     Simulation sim(scene_start_state(sc), sc.effects_fresh);
@@ -198,10 +199,22 @@ TEST(GoldenRun, PorousTissueThreeHundredSteps) {
     const std::string metrics = "steps " + std::to_string(r.steps) + " time " + g17(r.sim_time) + " dt_min " +
                                 g17(r.dt_min) + " mean_A " + g17(m.A) + " mean_P " + g17(m.P) + " pressure " +
                                 g17(r.final.mean_pressure) + " fluid_mass " + g17(r.final.fluid_mass) + "\n";
-    check_golden("run_apple_porous20_300.txt", describe(sim.state(), head + metrics, "none"), threads);
+    check_golden(golden, describe(sim.state(), head + metrics, "none"), threads);
   }
   omp_set_num_threads(omp_get_num_procs());
-  if (regenerate()) GTEST_SKIP() << "wrote " << (golden_dir() / "run_apple_porous20_300.txt");
+  if (regenerate()) GTEST_SKIP() << "wrote " << (golden_dir() / golden);
+}
+
+// The turgor-controlled twin: the file this project has pinned since its
+// first golden (the numbers unchanged when the library's default changed).
+TEST(GoldenRun, PorousTissueThreeHundredSteps) {
+  golden_run("cases/turgor/tissue/apple_porous20_turgor_quick.toml", "run_apple_porous20_300.txt");
+}
+
+// The library's default reading (prescribed moisture: fluid_cohesion, the
+// half-step density update).
+TEST(GoldenRun, DefaultPorousTissueThreeHundredSteps) {
+  golden_run("cases/tissue/apple_porous20_quick.toml", "run_apple_porous20_default_300.txt");
 }
 
 }  // namespace

@@ -20,7 +20,7 @@ using test::source_path;
 // A grape cell (6 a side) dried from the fresh equilibrium to 0.3 and on to
 // 0.1, dt at 0.9 of the limit: every state reaches equilibrium, stably.
 TEST(HardCases, GrapeCellDriedToATenth) {
-  Scene sc = load_scene(source_path("cases/single_cell/grape_x03_coarse.toml"));
+  Scene sc = load_scene(source_path("cases/turgor/single_cell/grape_x03_turgor_coarse.toml"));
   sc.states = {1.0, 0.3, 0.1};
   sc.run.dt = 0;  // adaptive
   sc.run.dt_factor = 0.9;
@@ -42,7 +42,7 @@ TEST(HardCases, GrapeCellDriedToATenth) {
 // limits taken one at a time ("separate") the same cell at 0.9 of the limit
 // blows up in the drying ramp and the guard reports it; combined it is stable.
 TEST(HardCases, SeparateSpringLimitsBlowUpCombinedDoNot) {
-  Scene sc = load_scene(source_path("cases/single_cell/grape_x03_coarse.toml"));
+  Scene sc = load_scene(source_path("cases/turgor/single_cell/grape_x03_turgor_coarse.toml"));
   sc.states = {1.0, 0.3};
   sc.run.dt = 0;
   sc.run.dt_factor = 0.9;
@@ -68,7 +68,7 @@ TEST(HardCases, SeparateSpringLimitsBlowUpCombinedDoNot) {
 // thousand steps with the continuity equation on v_{n-1/2} ("lagged"), and
 // reaches equilibrium with v_{n+1/2} ("half_step", decision D24).
 TEST(HardCases, PrescribedMoistureNeedsTheHalfStepDensity) {
-  Scene sc = load_scene(source_path("cases/single_cell/apple_x03_coarse.toml"));
+  Scene sc = load_scene(source_path("cases/turgor/single_cell/apple_x03_turgor_coarse.toml"));
   sc.states = {1.0, 0.8};
   sc.drying.reading = DryingReading::PrescribedMoisture;
   std::erase(sc.effects_dried, std::string("osmotic_mass_transfer"));
@@ -100,7 +100,7 @@ TEST(HardCases, PrescribedMoistureNeedsTheHalfStepDensity) {
 // wall mass loss arrive at once) and 3e-5 s of relaxation. The guard checks
 // every 100 steps; it must never fire.
 TEST(HardCases, GrapePorousTissueDrivenToATenth) {
-  Scene sc = load_scene(source_path("cases/tissue/grape_porous20_quick.toml"));
+  Scene sc = load_scene(source_path("cases/turgor/tissue/grape_porous20_turgor_quick.toml"));
   RunControl rc = sc.run;
   rc.dt = 0;
   rc.dt_factor = 0.9;

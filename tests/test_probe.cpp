@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 
 // Eight touching cells (6 a side), dried effects, particles moved and set moving.
 Scene mini_dense() {
-  Scene sc = load_scene(test::source_path("cases/tissue/apple_mini_quick.toml"));
+  Scene sc = load_scene(test::source_path("cases/turgor/tissue/apple_mini_turgor_quick.toml"));
   sc.layout.removed.clear();
   sc.layout.row_counts = {3, 2, 3};
   sc.name = "apple_mini_dense_probe_test";

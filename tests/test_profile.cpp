@@ -26,7 +26,7 @@ name = "t"
 description = "test profile"
 
 [cases]
-list = ["cases/single_cell/apple_x06_coarse.toml", "cases/tissue/apple_mini_quick.toml"]
+list = ["cases/turgor/single_cell/apple_x06_turgor_coarse.toml", "cases/turgor/tissue/apple_mini_turgor_quick.toml"]
 lowest_state = 0.3
 
 [checks]
@@ -68,7 +68,7 @@ TEST(Profile, TheShippedFormLoads) {
   EXPECT_EQ(p.required, (std::set<std::string>{"equilibrium", "moisture"}));
   EXPECT_EQ(p.judged_reading, "prescribed_moisture");
   ASSERT_TRUE(p.accuracy_study.has_value());
-  for (const char* name : {"smoke", "quick", "stability", "paper", "prescribed"})
+  for (const char* name : {"smoke", "quick", "stability", "paper", "turgor"})
     EXPECT_NO_THROW(load_profile(test::source_path(std::string("validation/profiles/") + name + ".toml"),
                                  DRYCELL_SOURCE_DIR, name))
         << name;
@@ -87,13 +87,13 @@ TEST(Profile, UnknownKeysAndSectionsAreErrors) {
 
 TEST(Profile, ACaseListedTwiceIsAnError) {
   const std::string e = error_of(
-      replaced(kSmoke, "\"cases/tissue/apple_mini_quick.toml\"]",
-               "\"cases/tissue/apple_mini_quick.toml\", \"cases/tissue/./apple_mini_quick.toml\"]"));
-  EXPECT_NE(e.find("cases.list: case cases/tissue/./apple_mini_quick.toml listed twice"), std::string::npos) << e;
+      replaced(kSmoke, "\"cases/turgor/tissue/apple_mini_turgor_quick.toml\"]",
+               "\"cases/turgor/tissue/apple_mini_turgor_quick.toml\", \"cases/turgor/tissue/./apple_mini_turgor_quick.toml\"]"));
+  EXPECT_NE(e.find("cases.list: case cases/turgor/tissue/./apple_mini_turgor_quick.toml listed twice"), std::string::npos) << e;
 }
 
 TEST(Profile, MissingFilesAndBadValuesAreErrors) {
-  EXPECT_NE(error_of(replaced(kSmoke, "apple_x06_coarse", "apple_x07_coarse")).find("cases.list: case"),
+  EXPECT_NE(error_of(replaced(kSmoke, "apple_x06_turgor_coarse", "apple_x07_turgor_coarse")).find("cases.list: case"),
             std::string::npos);
   EXPECT_NE(error_of(replaced(kSmoke, "bench/accuracy/smoke.toml", "bench/accuracy/nope.toml"))
                 .find("accuracy.study: file bench/accuracy/nope.toml not found"),
@@ -102,8 +102,8 @@ TEST(Profile, MissingFilesAndBadValuesAreErrors) {
             std::string::npos);
   EXPECT_NE(error_of(replaced(kSmoke, "\"prescribed_moisture\"", "\"prescribed\"")).find("checks.judged_reading"),
             std::string::npos);
-  EXPECT_NE(error_of(replaced(kSmoke, "list = [\"cases/single_cell/apple_x06_coarse.toml\", "
-                                      "\"cases/tissue/apple_mini_quick.toml\"]",
+  EXPECT_NE(error_of(replaced(kSmoke, "list = [\"cases/turgor/single_cell/apple_x06_turgor_coarse.toml\", "
+                                      "\"cases/turgor/tissue/apple_mini_turgor_quick.toml\"]",
                               "list = []"))
                 .find("cases.list: missing or empty"),
             std::string::npos);

@@ -154,11 +154,11 @@ TEST(ReportData, StabilityMapChoosesOtherProfilesByCaseMetadata) {
         << "{\"case_file\": \"" << drycell::test::source_path(case_file) << "\", \"material\": \"apple\"}";
     if (running) std::ofstream(d / "checkpoint.bin") << "x";
   };
-  folder("first", "cases/tissue/apple_dense_quick.toml", false);
-  folder("second", "cases/tissue/apple_porous20_quick.toml", true);
-  folder("third", "cases/tissue/apple_porous05_quick.toml", false);
-  folder("fourth", "cases/single_cell/apple_x06_coarse.toml", false);
-  folder("fifth", "cases/tissue/apple_mini_quick.toml", false);
+  folder("first", "cases/turgor/tissue/apple_dense_turgor_quick.toml", false);
+  folder("second", "cases/turgor/tissue/apple_porous20_turgor_quick.toml", true);
+  folder("third", "cases/turgor/tissue/apple_porous05_turgor_quick.toml", false);
+  folder("fourth", "cases/turgor/single_cell/apple_x06_turgor_coarse.toml", false);
+  folder("fifth", "cases/turgor/tissue/apple_mini_turgor_quick.toml", false);
   const auto rs = stability_runs({}, root.string(), "smoke");
   std::vector<std::string> got;
   for (const auto& [r, src] : rs) got.push_back(r.name + " " + src);

@@ -44,7 +44,7 @@ class RunFolder : public ::testing::Test {
     test::write_text(dir_ / "materials" / "apple.toml", test::read_text(test::source_path("cases/materials/apple.toml")));
     // Fresh then X/X0 = 0.6 with criteria loose enough that both states end
     // within a few thousand steps (as test Checkpoint's small sweep).
-    base_ = test::read_text(test::source_path("cases/single_cell/apple_x06_coarse.toml"));
+    base_ = test::turgor_case_text(test::source_path("cases/turgor/single_cell/apple_x06_turgor_coarse.toml"));
     for (const auto& [key, line] : std::vector<std::pair<std::string, std::string>>{
              {"max_steps", "max_steps = 3000"}, {"window", "window = 2e-6"}, {"windows", "windows = 1"},
              {"pressure_tol", "pressure_tol = 1.0"}, {"mass_tol", "mass_tol = 1.0"}, {"area_tol", "area_tol = 1.0"},

@@ -26,7 +26,7 @@ double cell_area(const StateRecord& r) { return r.result.final.cells[0].shape.A;
 }  // namespace
 
 TEST(FastSettle, DynamicsIsTheDefaultAndChangesNothing) {
-  const Scene sc = load_scene(source_path("cases/single_cell/apple_fresh_coarse.toml"));
+  const Scene sc = load_scene(source_path("cases/turgor/single_cell/apple_fresh_turgor_coarse.toml"));
   EXPECT_FALSE(sc.fast_settle);
   const State s = scene_start_state(sc);
   EXPECT_EQ(s.c.viscosity_scale, 1.0);
@@ -35,7 +35,7 @@ TEST(FastSettle, DynamicsIsTheDefaultAndChangesNothing) {
 }
 
 TEST(FastSettle, WallInertiaScalesTheMassButNotTheReportedMass) {
-  const Scene dyn = with_settle("cases/single_cell/apple_fresh_coarse.toml", false);
+  const Scene dyn = with_settle("cases/turgor/single_cell/apple_fresh_turgor_coarse.toml", false);
   Scene fast = dyn;
   fast.fast_settle = true;
   fast.fast.wall_inertia = 4;
@@ -57,8 +57,8 @@ TEST(FastSettle, WallInertiaScalesTheMassButNotTheReportedMass) {
 // viscosity it rings longer: 180,000 steps against 122,000 at dt 5e-9 s,
 // docs/time-to-solution.md.)
 TEST(FastSettle, SingleCellReachesTheDynamicsEquilibrium) {
-  const Scene dyn = with_settle("cases/single_cell/apple_x06_coarse.toml", false);
-  const Scene fast = with_settle("cases/single_cell/apple_x06_coarse.toml", true);
+  const Scene dyn = with_settle("cases/turgor/single_cell/apple_x06_turgor_coarse.toml", false);
+  const Scene fast = with_settle("cases/turgor/single_cell/apple_x06_turgor_coarse.toml", true);
   const SweepResult a = sweep(dyn), b = sweep(fast);
   ASSERT_EQ(a.states.size(), 2u);
   ASSERT_EQ(b.states.size(), 2u);
@@ -81,7 +81,7 @@ TEST(FastSettle, SingleCellReachesTheDynamicsEquilibrium) {
 // themselves at equal pressure (the fresh 17-cell mini tissue: mean area
 // within 7e-4, single cells up to 9e-3), so cell by cell is not the claim.
 TEST(FastSettle, TissueReachesTheDynamicsEquilibrium) {
-  Scene dyn = with_settle("cases/tissue/apple_mini_quick.toml", false);
+  Scene dyn = with_settle("cases/turgor/tissue/apple_mini_turgor_quick.toml", false);
   dyn.layout.row_counts = {2, 3, 2};
   dyn.layout.removed = {};
   dyn.states = {1.0, 0.6};

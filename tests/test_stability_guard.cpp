@@ -95,7 +95,7 @@ TEST(StabilityGuard, CatchesRunawaySpeed) {
 
 // A NaN injected mid-run stops the state at the next check with the step.
 TEST(StabilityGuard, RunStopsAtInjectedNaN) {
-  const Scene sc = load_scene(source_path("cases/single_cell/apple_fresh_coarse.toml"));
+  const Scene sc = load_scene(source_path("cases/turgor/single_cell/apple_fresh_turgor_coarse.toml"));
   Simulation sim(scene_start_state(sc), sc.effects_fresh);
   for (int n = 0; n < 250; ++n) sim.step(sc.run.dt);
   sim.state().p.v(0, sim.state().cells[0].fluid_begin) = std::nan("");
@@ -116,14 +116,14 @@ TEST(StabilityGuard, UnstableRunWritesNoResults) {
   const fs::path dir = fs::temp_directory_path() / "drycell_unstable_test";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  std::ifstream in(source_path("cases/single_cell/apple_fresh_coarse.toml"));
+  std::ifstream in(source_path("cases/turgor/single_cell/apple_fresh_turgor_coarse.toml"));
   std::stringstream txt;
   txt << in.rdbuf();
   std::string t = txt.str();
   const std::string from = "dt = 5e-9", to = "dt = 1e-7";
   ASSERT_NE(t.find(from), std::string::npos);
   t.replace(t.find(from), from.size(), to);
-  const std::string mat = "material = \"../materials/apple.toml\"";
+  const std::string mat = "material = \"../../materials/apple.toml\"";
   ASSERT_NE(t.find(mat), std::string::npos);
   t.replace(t.find(mat), mat.size(), "material = \"" + source_path("cases/materials/apple.toml") + "\"");
   std::ofstream((dir / "case.toml").string()) << t;
@@ -170,7 +170,7 @@ namespace {
 // spent many minutes in such builds before this). The cell of the test above,
 // checked only every 1,000 steps, is caught within a few steps.
 TEST(StabilityGuard, CaughtAfterARebuildBetweenChecks) {
-  Scene sc = load_scene(source_path("cases/single_cell/apple_fresh_coarse.toml"));
+  Scene sc = load_scene(source_path("cases/turgor/single_cell/apple_fresh_turgor_coarse.toml"));
   sc.run.dt = 1e-7;  // ten times the acoustic limit
   sc.run.check_interval = 1000;
   const auto dir = test::fresh_temp_dir("guard_after_rebuild");

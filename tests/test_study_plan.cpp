@@ -186,7 +186,7 @@ TEST(StudyPlan, CaseKeyAxisEditsTheCaseFile) {
 
 std::string study_error(const std::string& body) {
   const fs::path p = fs::temp_directory_path() / "drycell_bad_study.toml";
-  std::ofstream(p) << "[study]\nname = \"t\"\nbase = [\"cases/tissue/apple_mini_quick.toml\"]\nseed = 1\n" << body;
+  std::ofstream(p) << "[study]\nname = \"t\"\nbase = [\"cases/turgor/tissue/apple_mini_turgor_quick.toml\"]\nseed = 1\n" << body;
   try {
     const StudySpec s = load_study_file(p.string());
     make_plan(s, DRYCELL_SOURCE_DIR, (fs::temp_directory_path() / "drycell_bad_study").string());

@@ -117,7 +117,7 @@ TEST(TissuePolygons, PectinPoresAndPorosityAtSetUp) {
 // final state has no wall particle inside another cell.
 TEST(TissueRun, DriedDenseTissueCellsNeverInterpenetrate) {
   namespace fs = std::filesystem;
-  Scene sc = load_scene(source_path("cases/tissue/apple_mini_quick.toml"));
+  Scene sc = load_scene(source_path("cases/turgor/tissue/apple_mini_turgor_quick.toml"));
   sc.layout.removed.clear();
   sc.layout.row_counts = {3, 2, 3};  // 8 cells: every cell touches others, seconds to run
   sc.states = {1.0, 0.4};

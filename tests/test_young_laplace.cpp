@@ -14,7 +14,7 @@ namespace drycell {
 namespace {
 
 TEST(YoungLaplace, FreshAppleCellHoopTensionCarriesTurgor) {
-  const Scene sc = load_scene(test::source_path("cases/single_cell/apple_fresh_coarse.toml"));
+  const Scene sc = load_scene(test::source_path("cases/turgor/single_cell/apple_fresh_turgor_coarse.toml"));
   ASSERT_EQ(sc.states.front(), 1.0);
   Simulation sim(scene_start_state(sc), sc.effects_fresh);
   DryingControl dry = sc.drying;

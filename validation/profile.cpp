@@ -49,7 +49,7 @@ Profile load_profile(const std::string& path, const std::string& root, const std
     }
   }
   p.judged_reading = checks.choice("judged_reading", {"turgor_controlled", "prescribed_moisture"},
-                                   std::string("turgor_controlled"));
+                                   std::string("prescribed_moisture"));
   checks.finish();
 
   Section acc = top.sub("accuracy", false);

@@ -17,7 +17,7 @@ struct Profile {
   std::vector<std::string> cases;   // case files, relative to the repository root
   double lowest_state = 0;          // run only states with X/X0 >= this (0: all)
   std::set<std::string> required;   // check groups whose FAIL fails the run
-  std::string judged_reading = "turgor_controlled";
+  std::string judged_reading = "prescribed_moisture";  // the library's default reading
   std::optional<std::string> accuracy_study;  // bench/accuracy/*.toml, relative to the root
 };
 
