@@ -180,7 +180,8 @@ Scene load_scene(const std::string& case_path, const LoadOptions& opt) {
   Section d = top.sub("drying", true);
   sc.states = d.numbers("states");
   if (const std::string why = drying_states_problem(sc.states); !why.empty()) d.fail("states", why);
-  const std::string reading = d.choice("reading", {"turgor_controlled", "prescribed_moisture"}, "turgor_controlled");
+  // The paper's protocol by default (D10): a dried state holds the water of its X/X0.
+  const std::string reading = d.choice("reading", {"turgor_controlled", "prescribed_moisture"}, "prescribed_moisture");
   sc.drying.reading = reading == "turgor_controlled" ? DryingReading::TurgorControlled
                                                      : DryingReading::PrescribedMoisture;
   sc.drying.turgor_exponent = d.number("turgor_exponent", 1.0);
@@ -216,7 +217,9 @@ Scene load_scene(const std::string& case_path, const LoadOptions& opt) {
   // How the wall springs' limits combine (docs/stability.md, mechanism 6).
   sc.run.combine_wall_springs = r.choice("spring_limits", {"combined", "separate"}, std::string("combined")) == "combined";
   // Which velocity the continuity equation uses (decision D24, docs/stability.md mechanism 2).
-  sc.run.half_step_density = r.choice("density_update", {"lagged", "half_step"}, std::string("lagged")) == "half_step";
+  // half_step by default (D24): prescribed-moisture drying is unstable lagged.
+  sc.run.half_step_density =
+      r.choice("density_update", {"lagged", "half_step"}, std::string("half_step")) == "half_step";
   sc.run.max_steps = r.integer("max_steps", std::nullopt, 1, kMaxSteps);
   sc.run.max_time = r.positive("max_time");
   sc.run.check_interval = r.integer("check_interval", 100, 1, kMaxSteps);

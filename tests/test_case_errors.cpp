@@ -87,6 +87,22 @@ class CaseErrors : public ::testing::Test {
   std::string material_, case_;
 };
 
+// A case file that names no reading and no density update gets the paper's
+// protocol (D10) with the half-step density it needs (D24).
+TEST_F(CaseErrors, ACaseThatDoesNotSayRunsThePapersProtocol) {
+  std::string cell = read_text(test::source_path("cases/single_cell/apple_x06_coarse.toml"));
+  cell = set_line(set_line(cell, "reading", ""), "density_update", "");
+  const Scene sc = load_scene(write_case(cell).string());
+  EXPECT_EQ(sc.drying.reading, DryingReading::PrescribedMoisture);
+  EXPECT_TRUE(sc.run.half_step_density);
+  // The turgor twin's lists without its reading line: the default reading
+  // refuses osmosis in the dried states, by name.
+  const fs::path p = write_case(set_line(test::turgor_case_text(test::source_path(
+                                             "cases/turgor/single_cell/apple_x06_turgor_coarse.toml")),
+                                         "reading", ""));
+  expect_error(error_of(p), p, "effects.dried_only", "reading 'prescribed_moisture' needs 'moisture_removal'");
+}
+
 TEST_F(CaseErrors, TheUneditedCopyLoads) {
   // The edits below are the only faults: the copy itself is valid.
   const Scene sc = load_scene(write_case(case_).string());

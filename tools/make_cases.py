@@ -78,6 +78,10 @@ def run_block(r, relaxation=None, checkpoint=None, half_step=False):
         extra += ('# The half-step density update (D24): the prescribed-moisture reading is\n'
                   '# unstable with the lagged one (docs/stability.md).\n'
                   'density_update = "half_step"\n')
+    else:
+        extra += ('# The lagged density update (D24), as every turgor-controlled result in\n'
+                  '# docs/ was measured (osmosis damps the mode it feeds).\n'
+                  'density_update = "lagged"\n')
     if checkpoint:
         extra += ("# A long sweep: OUT/checkpoint.bin every so many steps; continue an\n"
                   "# interrupted run with `drycell run CASE --out OUT --resume`.\n"
