@@ -244,6 +244,16 @@ ramp_time = 2e-5
 ramp = "adaptive"
 on_failure = "stop"
 """
+
+
+def drying_one_state(x):
+    """A single-cell case dried from fresh to x in one state dries at the
+    sweep's pace, 0.2 of X/X0 per 2e-5 s: the ramp lasts 1e-4 (1 - x) s. At
+    the sweep's 2e-5 s for the whole way the cell dried to 0.3 ended at
+    +3.4 % interior consistency (apple) against the sweep's -1.0 %
+    (docs/consistency.md)."""
+    ramp = round(1e-4 * (1 - x), 12)
+    return DRYING_PRESCRIBED.replace("ramp_time = 2e-5", f"ramp_time = {ramp:g}\n# (the sweep's pace, 0.2 of X/X0 per 2e-5 s: tools/make_cases.py)")
 PRESCRIBED_EFFECTS = [e for e in SINGLE_EFFECTS if e != "osmotic_mass_transfer"] + ["fluid_cohesion"]
 
 
@@ -267,7 +277,7 @@ fluid_wall_gap = 1.0
 
 [drying]
 states = {states}
-{DRYING_PRESCRIBED}
+{DRYING_PRESCRIBED if variant == "sweep" or len(states) == 1 else drying_one_state(states[-1])}
 {run_block(r, half_step=True)}
 {effects_block(PRESCRIBED_EFFECTS)}{DRIED_LISTS}""")
 
