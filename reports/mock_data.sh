@@ -150,6 +150,23 @@ apple_porous20_quick (mock),apple_porous20_quick,apple,1,quick,mock,0.3,0.4,0.3,
 grape_dense_paper (stability (unfinished)),grape_dense_paper,grape,2,paper,stability (unfinished),0.1,0.6,0.4,unstable: wall stretch,0.3
 EOF2
 
+cat > "$d/fig_settling.dat" <<'EOF2'
+block,kind,title,style,mark,panel
+1,states,apple tissue states,1,0,1
+2,states,grape tissue states,2,0,2
+
+
+steps,within_1e3,x_nominal
+68600,7000,0.8
+250000,40000,0.6
+565000,90000,0.4
+
+
+steps,within_1e3,x_nominal
+48200,12000,0.8
+407800,300000,0.6
+EOF2
+
 cat > "$d/fig_accuracy_cost.dat" <<'EOF2'
 block,kind,title,style,mark,panel
 1,pareto,apple_x03 Pareto,1,0,0
@@ -199,6 +216,7 @@ fig_single_cell_metrics,metrics.gp,replica,Single cells: normalised cell metrics
 fig_measured_moisture,moisture.gp,replica,Measured against nominal moisture
 fig_tissue_mock_hexagons_0.60,tissue.gp,replica,Tissue picture: mock_hexagons at X/X0 = 0.60
 fig_stability_map,stability.gp,replica,Stability map: lowest moisture each tissue sweep reached
+fig_settling,settling.gp,replica,Where each dried state's steps go
 fig_accuracy_cost,accuracy.gp,replica,Accuracy against cost (wall time)
 fig_accuracy_convergence,convergence.gp,replica,Convergence with resolution
 fig_verdict_matrix,verdicts.gp,summary,Verdict matrix: case by check group

@@ -29,6 +29,7 @@ add_executable(drycell_tests
   test_probe.cpp
   test_fluid_spacing.cpp
   test_readings.cpp
+  test_settling.cpp
   test_study_stats.cpp
   test_study_plan.cpp
   test_study_report.cpp

@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 
 #include "io/atomic_file.hpp"
+#include "validation/settling.hpp"
 #include "io/provenance.hpp"
 #include "io/run_folder.hpp"
 #include "figures/report_figures.hpp"
@@ -128,6 +129,7 @@ std::string summary_md(const std::vector<CaseRun>& runs, const std::vector<Check
       << " | " << (std::isnan(a.first_fail) ? std::string("none") : std::to_string(a.first_fail).substr(0, 4) + " (" + clean(a.why) + ")")
       << " |\n";
   }
+  o << settling_md(runs);
   o << readings_md(runs, opt.ref ? *opt.ref : Reference{}, opt.judged_reading);
   if (!opt.accuracy_md.empty()) o << "\n" << opt.accuracy_md;
   o << "\n## Why each tolerance\n\n";

@@ -2,6 +2,7 @@
 #include "report_figures.hpp"
 
 #include "validation/readings.hpp"
+#include "validation/settling.hpp"
 
 namespace drycell::validation {
 
@@ -30,6 +31,7 @@ FigureSet report_figures(const std::vector<CaseRun>& runs, const std::string& ve
   }
   if (!pictures) set.skip("tissue pictures", "no tissue state with a snapshot (final.xyz)");
   add(stability_figure(stability), "fig_stability_map", "no tissue sweeps");
+  add(settling_figure(runs), "fig_settling", "no dried tissue state with samples");
   for (const auto& f : extra) set.add(f);
   if (verdict_matrix.find('\n') + 1 >= verdict_matrix.size()) set.skip("fig_verdict_matrix", "no checks");
   else set.add({"fig_verdict_matrix", "verdicts.gp", "summary", "Verdict matrix: case by check group", verdict_matrix});
