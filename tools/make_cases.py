@@ -346,7 +346,7 @@ removed_cells = [8]
 
 [drying]
 states = [1.0, 0.6]
-{DRYING_PRESCRIBED}
+{drying_one_state(0.6)}
 {run_block(r, RELAXATION_TIME, half_step=True)}
 {effects_block(tissue_effects)}{DRIED_LISTS}""")
 
