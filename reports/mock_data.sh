@@ -152,19 +152,30 @@ EOF2
 
 cat > "$d/fig_settling.dat" <<'EOF2'
 block,kind,title,style,mark,panel
-1,states,apple tissue states,1,0,1
-2,states,grape tissue states,2,0,2
+1,states,apple prescribed moisture,1,1,1
+2,states,apple turgor-controlled,1,2,1
+3,states,grape prescribed moisture,2,1,2
+4,states,grape turgor-controlled,2,2,2
 
 
 steps,within_1e3,x_nominal
 68600,7000,0.8
-250000,40000,0.6
-565000,90000,0.4
+250000,132000,0.6
+565000,457000,0.4
+
+
+steps,within_1e3,x_nominal
+41400,1000,0.8
+26800,3000,0.6
 
 
 steps,within_1e3,x_nominal
 48200,12000,0.8
 407800,300000,0.6
+
+
+steps,within_1e3,x_nominal
+NaN,NaN,NaN
 EOF2
 
 cat > "$d/fig_accuracy_cost.dat" <<'EOF2'

@@ -54,6 +54,10 @@ TEST(Settling, ANonFiniteSampleIsNeverSettled) {
   SettlingRow r;
   settle_steps(steps, A, r);
   EXPECT_EQ(r.within[1], 2000);
+  A = {0.9, 0.9, NAN};  // no end value: not settled at all
+  settle_steps(steps, A, r);
+  EXPECT_EQ(r.within[0], -1);
+  EXPECT_EQ(r.within[1], -1);
 }
 
 // From a run folder: the fresh state's last area is the reference, the dried
@@ -78,17 +82,26 @@ TEST(Settling, RowsFromARunFolder) {
   write(0.6, 10000, 1.4e-8, 1.3e-8);
   CaseRun run;
   run.name = "apple_dense_quick", run.material = "apple", run.scene = "tissue", run.folder = dir.string();
+  run.reading = "prescribed_moisture";
   StateRow fresh, dried;
-  fresh.x_nominal = 1.0, dried.x_nominal = 0.6, dried.equilibrium = true;
+  fresh.x_nominal = 1.0, dried.x_nominal = 0.6, dried.equilibrium = true, dried.steps = 10050;
   run.states = {fresh, dried};
   const auto rows = settling_rows(run);
   ASSERT_EQ(rows.size(), 1u);
-  EXPECT_EQ(rows[0].steps, 10000);
+  EXPECT_EQ(rows[0].steps, 10050);  // the state's own count, not its last sample's
   EXPECT_EQ(rows[0].within[1], 5000);  // the area stepped to its end value at the 6th sample
   EXPECT_NEAR(rows[0].final_A, 0.65, 1e-12);
   const std::string md = settling_md({run});
-  EXPECT_NE(md.find("| apple_dense_quick | 0.6 | 10000 | 5000 | 5000 | 5000 | 50 % | equilibrium |"), std::string::npos)
+  EXPECT_NE(md.find("| apple_dense_quick | prescribed_moisture | 0.6 | 10050 | 5000 | 5000 | 5000 | 50.2 % | equilibrium |"),
+            std::string::npos)
       << md;
-  ASSERT_TRUE(settling_figure({run}).has_value());
+  EXPECT_NE(md.find("prescribed_moisture states at equilibrium, 50.2 % of 10050 steps"), std::string::npos) << md;
+  const auto fig = settling_figure({run});
+  ASSERT_TRUE(fig.has_value());
+  EXPECT_NE(fig->data.find("10050,5000,0.6"), std::string::npos) << fig->data;
+  // A state that did not reach equilibrium is listed, not counted or drawn.
+  run.states[1].equilibrium = false;
+  EXPECT_EQ(settling_md({run}).find("states at equilibrium"), std::string::npos);
+  EXPECT_EQ(settling_figure({run})->data.find("10050,5000"), std::string::npos);
   fs::remove_all(dir);
 }

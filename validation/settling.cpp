@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #include "io/run_folder.hpp"
@@ -19,6 +20,10 @@ void settle_steps(const std::vector<long>& steps, const std::vector<double>& A, 
   if (n == 0) return;
   row.steps = steps[n - 1];
   row.final_A = A[n - 1];
+  if (!std::isfinite(A[n - 1])) {  // no end value: never settled
+    for (auto& w : row.within) w = -1;
+    return;
+  }
   // Walk back from the end to the last sample out of tolerance: the area
   // never leaves it from the next sample on.
   for (size_t t = 0; t < 3; ++t) {
@@ -64,8 +69,10 @@ std::vector<SettlingRow> settling_rows(const CaseRun& run) {
     if (!read_series(run.folder + "/" + state_folder_name(st.x_nominal) + "/timeseries.csv", steps, A)) continue;
     for (auto& v : A) v /= fresh;
     SettlingRow r;
-    r.case_name = run.name, r.material = run.material, r.x_nominal = st.x_nominal, r.equilibrium = st.equilibrium;
+    r.case_name = run.name, r.material = run.material, r.reading = run.reading;
+    r.x_nominal = st.x_nominal, r.equilibrium = st.equilibrium;
     settle_steps(steps, A, r);
+    if (st.steps > 0) r.steps = st.steps;  // the state's own count (samples fall every sample_interval)
     out.push_back(r);
   }
   return out;
@@ -90,39 +97,54 @@ std::string settling_md(const std::vector<CaseRun>& runs) {
   o << "\n## Where each dried state's steps go\n\n"
        "Figure `fig_settling.png`. For every dried tissue state: the steps it took, and the step from which its "
        "mean cell area (over the fresh state's) stayed within 1e-2, 1e-3 and 1e-4 of the value it ended with "
-       "(from `timeseries.csv`, one sample every `sample_interval` steps). The steps after that are spent until "
-       "the equilibrium criteria (D12: pressure, mass and area windows, wall drift) are met: what the criteria "
-       "cost in time, not a change of the answer at that tolerance (docs/time-to-solution.md).\n\n"
-       "| case | X/X0 | steps | within 1e-2 from | within 1e-3 from | within 1e-4 from | steps after 1e-3 | end |\n"
-       "|---|---|---|---|---|---|---|---|\n";
-  long total = 0, after = 0;
+       "(from `timeseries.csv`, one sample every `sample_interval` steps; '-': no finite end value). The steps "
+       "after that are spent until the equilibrium criteria (D12: pressure, mass and area windows, wall drift) "
+       "are met: what the criteria cost in time, not a change of the answer at that tolerance "
+       "(docs/time-to-solution.md).\n\n"
+       "| case | reading | X/X0 | steps | within 1e-2 from | within 1e-3 from | within 1e-4 from | steps after 1e-3 | end |\n"
+       "|---|---|---|---|---|---|---|---|---|\n";
+  auto cell = [](long v) { return v < 0 ? std::string("-") : std::to_string(v); };
+  std::map<std::string, std::pair<long, long>> by_reading;  // equilibrium states: steps, steps after 1e-3
   for (const auto& r : rows) {
-    const double share = r.steps > 0 ? double(r.steps - r.within[1]) / double(r.steps) : 0.0;
-    total += r.steps, after += r.steps - r.within[1];
-    o << "| " << r.case_name << " | " << fmt(r.x_nominal) << " | " << r.steps << " | " << r.within[0] << " | "
-      << r.within[1] << " | " << r.within[2] << " | " << fmt(100 * share, 3) << " % | "
+    const bool settled = r.within[1] >= 0 && r.steps > 0;
+    const long after = settled ? std::max(0L, r.steps - r.within[1]) : 0;
+    o << "| " << r.case_name << " | " << r.reading << " | " << fmt(r.x_nominal) << " | " << r.steps << " | "
+      << cell(r.within[0]) << " | " << cell(r.within[1]) << " | " << cell(r.within[2]) << " | "
+      << (settled ? fmt(100.0 * double(after) / double(r.steps), 3) + " %" : std::string("-")) << " | "
       << (r.equilibrium ? "equilibrium" : "not at equilibrium") << " |\n";
+    if (settled && r.equilibrium) by_reading[r.reading].first += r.steps, by_reading[r.reading].second += after;
   }
-  o << "\nOver these states " << fmt(total > 0 ? 100.0 * double(after) / double(total) : 0.0, 3)
-    << " % of the steps come after the mean area is within 1e-3 of its end value.\n";
+  for (const auto& [reading, t] : by_reading)
+    o << "\nOver the " << reading << " states at equilibrium, "
+      << fmt(t.first > 0 ? 100.0 * double(t.second) / double(t.first) : 0.0, 3) << " % of " << t.first
+      << " steps come after the mean area is within 1e-3 of its end value.\n";
   return o.str();
 }
 
-// File: block 0 the series table (one series a material: panel 1 apple, 2
-// grape), then per series its states (steps, steps to within 1e-3, X/X0).
+// File: block 0 the series table (material x reading: panel 1 apple, 2
+// grape; mark 1 prescribed moisture, 2 turgor-controlled), then per series
+// its states at equilibrium (steps, steps to within 1e-3 but at least 1,000,
+// the first samples', X/X0).
 std::optional<Figure> settling_figure(const std::vector<CaseRun>& runs) {
   const auto rows = tissue_rows(runs);
   if (rows.empty()) return std::nullopt;
   Blocks b;
   const char* mats[] = {"apple", "grape"};
+  const char* readings[] = {"prescribed_moisture", "turgor_controlled"};
   std::vector<SeriesRow> table;
-  for (int m = 0; m < 2; ++m) table.push_back({m + 1, "states", std::string(mats[m]) + " tissue states", m + 1, 0, m + 1});
+  int block = 0;
+  for (int m = 0; m < 2; ++m)
+    for (int k = 0; k < 2; ++k)
+      table.push_back({++block, "states", std::string(mats[m]) + (k ? ", turgor-controlled" : ", prescribed moisture"),
+                       m + 1, k + 1, m + 1});
   series_block(b, table);
-  for (const char* mat : mats) {
-    b.block("steps,within_1e3,x_nominal");
-    for (const auto& r : rows)
-      if (r.material == mat && r.steps > 0) b.row(double(r.steps), double(std::max(r.within[1], 1L)), r.x_nominal);
-  }
+  for (const char* mat : mats)
+    for (const char* reading : readings) {
+      b.block("steps,within_1e3,x_nominal");
+      for (const auto& r : rows)
+        if (r.material == mat && r.reading == reading && r.equilibrium && r.steps > 0 && r.within[1] >= 0)
+          b.row(double(r.steps), double(std::max(r.within[1], 1000L)), r.x_nominal);
+    }
   return Figure{"fig_settling", "settling.gp", "replica", "Where each dried state's steps go", b.str()};
 }
 

@@ -18,10 +18,10 @@ namespace drycell::validation {
 inline constexpr double kSettleTolerances[] = {1e-2, 1e-3, 1e-4};
 
 struct SettlingRow {
-  std::string case_name, material;
+  std::string case_name, material, reading;
   double x_nominal = 0;
-  long steps = 0;               // samples span this many steps of the state
-  long within[3] = {0, 0, 0};   // steps into the state from which it stays within kSettleTolerances[k]
+  long steps = 0;               // the state's steps (settle_steps: the last sample's)
+  long within[3] = {0, 0, 0};   // steps into the state from which it stays within kSettleTolerances[k]; -1 never
   double final_A = 0;           // mean cell area at the state's end over the fresh one
   bool equilibrium = false;
 };
