@@ -20,6 +20,7 @@
 #include "case_text.hpp"
 #include "helpers.hpp"
 #include "io/atomic_file.hpp"
+#include "model/drying.hpp"
 #include "model/registry.hpp"
 
 namespace drycell {
@@ -176,24 +177,36 @@ INSTANTIATE_TEST_SUITE_P(Registry, GoldenEffect, ::testing::ValuesIn(registry_na
 
 // A whole short run of a library tissue: the 20 % porous apple tissue (32
 // cells at 6 a side, over 2000 particles: parallel) through the sweep's state
-// loop for 300 steps of its fresh state, every listed effect, the guard and
-// the detector.
-void golden_run(const std::string& case_file, const std::string& golden) {
+// loop for 300 steps, every listed effect, the guard and the detector: of its
+// fresh state (x = 1), or of a dried state x from the set-up state taken as
+// the fresh reference (the dried effects and the drying ramp running).
+void golden_run(const std::string& case_file, const std::string& golden, double x = 1.0) {
   Scene sc = load_scene(test::source_path(case_file));
   sc.run.max_steps = 300;
   // The physical dynamics, whatever path the library case settles by (D31):
   // this file pins the equations, not the settle mode.
   sc.fast_settle = false;
-  const std::string head = "# DryCell golden: " + case_file +
-                           ", fresh state, 300 steps (tests/test_golden.cpp)\n"
+  const std::string what = x < 1.0 ? "ramp to X/X0 = " + std::to_string(x).substr(0, 3) + " from the set-up state"
+                                    : std::string("fresh state");
+  const std::string head = "# DryCell golden: " + case_file + ", " + what +
+                           ", 300 steps (tests/test_golden.cpp)\n"
                            "# regenerate: DRYCELL_REGENERATE_GOLDEN=1 build/tests/drycell_tests --gtest_filter='*Golden*'\n";
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
-    Simulation sim(scene_start_state(sc), sc.effects_fresh);
+    State start = scene_start_state(sc);
+    double mass0 = 0;
+    for (int i = 0; i < start.p.size(); ++i)
+      if (start.p.is_fluid(i)) mass0 += start.p.mass[i];
     DryingControl dry = sc.drying;
-    dry.ramp_time = 0;  // as run_scene runs a fresh state
-    const StateResult r = run_state(sim, 1.0, 1.0, dry, sc.run, nullptr);
+    if (x < 1.0) record_fresh_reference(start);
+    else dry.ramp_time = 0;  // as run_scene runs a fresh state
+    Simulation sim(std::move(start), x < 1.0 ? sc.effects_dried : sc.effects_fresh);
+    const StateResult r = run_state(sim, 1.0, x, dry, sc.run, nullptr);
     ASSERT_EQ(r.steps, 300);
+    if (x < 1.0) {  // the file covers the drying: water left and the dried effects ran
+      EXPECT_LT(r.final.fluid_mass, mass0 * (1 - 1e-3));
+      EXPECT_LT(sim.state().cells[0].x_over_x0, 1.0);
+    }
     ASSERT_GT(sim.state().p.size(), 2000);
     const MeanShape m = mean_shape(r.final);
     const std::string metrics = "steps " + std::to_string(r.steps) + " time " + g17(r.sim_time) + " dt_min " +
@@ -211,10 +224,14 @@ TEST(GoldenRun, PorousTissueThreeHundredSteps) {
   golden_run("cases/turgor/tissue/apple_porous20_turgor_quick.toml", "run_apple_porous20_300.txt");
 }
 
-// The library's default reading (prescribed moisture: fluid_cohesion, the
-// half-step density update).
+// The library's default reading (prescribed moisture, the half-step density
+// update): its fresh state, and the first 300 steps of drying toward 0.8
+// (moisture_removal and fluid_cohesion running).
 TEST(GoldenRun, DefaultPorousTissueThreeHundredSteps) {
   golden_run("cases/tissue/apple_porous20_quick.toml", "run_apple_porous20_default_300.txt");
+}
+TEST(GoldenRun, DefaultPorousTissueDriesThreeHundredSteps) {
+  golden_run("cases/tissue/apple_porous20_quick.toml", "run_apple_porous20_default_dry_300.txt", 0.8);
 }
 
 }  // namespace
