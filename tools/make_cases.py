@@ -116,6 +116,19 @@ TURGOR_NOTE = """# The turgor-controlled reading (an option, D10): osmosis runs 
 """
 
 
+def tissue_geometry(per_side, rows, removed):
+    """The [geometry] block of a honeycomb tissue (rows of 6/5 or 4/3 cells)."""
+    per_row = "[6, 5]" if rows == 7 else "[4, 3]"
+    return f"""[geometry]
+scene = "tissue"
+wall_particles_per_side = {per_side}
+fluid_wall_gap = 1.0
+rows = {rows}
+cells_per_row = {per_row}
+removed_cells = {removed}
+"""
+
+
 def write(path, text):
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(text)
@@ -165,14 +178,7 @@ name = "{name}"
 description = "{mat.capitalize()} {what}, turgor-controlled reading, {res} resolution"
 material = "../../materials/{mat}.toml"
 
-[geometry]
-scene = "tissue"
-wall_particles_per_side = {r['per_side']}
-fluid_wall_gap = 1.0
-rows = 7
-cells_per_row = [6, 5]
-removed_cells = {removed}
-
+{tissue_geometry(r['per_side'], 7, removed)}
 [drying]
 states = {sweep}
 reading = "turgor_controlled"
@@ -198,14 +204,7 @@ name = "{name}"
 description = "{mat.capitalize()} 18-slot tissue with one pore, turgor-controlled reading, coarse resolution"
 material = "../../materials/{mat}.toml"
 
-[geometry]
-scene = "tissue"
-wall_particles_per_side = {r['per_side']}
-fluid_wall_gap = 1.0
-rows = 5
-cells_per_row = [4, 3]
-removed_cells = [8]
-
+{tissue_geometry(r['per_side'], 5, [8])}
 [drying]
 states = [1.0, 0.6]
 reading = "turgor_controlled"
@@ -313,14 +312,7 @@ name = "{name}"
 description = "{mat.capitalize()} {label}, {res} resolution"
 material = "../materials/{mat}.toml"
 
-[geometry]
-scene = "tissue"
-wall_particles_per_side = {r['per_side']}
-fluid_wall_gap = 1.0
-rows = 7
-cells_per_row = [6, 5]
-removed_cells = {PORES[variant]}
-
+{tissue_geometry(r['per_side'], 7, PORES[variant])}
 [drying]
 states = {sweep}
 {DRYING_PRESCRIBED}
@@ -336,14 +328,7 @@ name = "{name}"
 description = "{mat.capitalize()} 18-slot tissue with one pore, coarse resolution"
 material = "../materials/{mat}.toml"
 
-[geometry]
-scene = "tissue"
-wall_particles_per_side = {r['per_side']}
-fluid_wall_gap = 1.0
-rows = 5
-cells_per_row = [4, 3]
-removed_cells = [8]
-
+{tissue_geometry(r['per_side'], 5, [8])}
 [drying]
 states = [1.0, 0.6]
 {drying_one_state(0.6)}
