@@ -220,6 +220,10 @@ Scene load_scene(const std::string& case_path, const LoadOptions& opt) {
   // half_step by default (D24): prescribed-moisture drying is unstable lagged.
   sc.run.half_step_density =
       r.choice("density_update", {"lagged", "half_step"}, std::string("half_step")) == "half_step";
+  // The SPH kernel (D34): the paper's quartic, or Wendland C2, which cannot pair.
+  sc.kernel = r.choice("kernel", {"quartic", "wendland_c2"}, std::string("quartic")) == "quartic"
+                  ? kernel::Kind::Quartic
+                  : kernel::Kind::WendlandC2;
   sc.run.max_steps = r.integer("max_steps", std::nullopt, 1, kMaxSteps);
   sc.run.max_time = r.positive("max_time");
   sc.run.check_interval = r.integer("check_interval", 100, 1, kMaxSteps);

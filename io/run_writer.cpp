@@ -64,6 +64,7 @@ std::string state_summary(const Scene& sc, const State& s, const StateRecord& re
   if (!r.diag.unstable) j.field("x_over_x0_measured", rec.all.x_measured);
   j.field("reading", sc.drying.reading == DryingReading::TurgorControlled ? "turgor_controlled" : "prescribed_moisture");
   j.field("settle", sc.fast_settle ? "fast" : "dynamics");
+  j.field("kernel", sc.kernel == kernel::Kind::Quartic ? "quartic" : "wendland_c2");
   j.field("ramp", sc.drying.adaptive() ? "adaptive" : "fixed").field("ramp_time_s", sc.drying.ramp_time);
   if (sc.drying.adaptive())
     j.field("ramp_density_floor", sc.drying.density_floor).field("ramp_wait_limit_s", sc.drying.wait_limit);

@@ -19,6 +19,7 @@ State scene_start_state(const Scene& sc) {
   State s = build_state(sc.material, sc.layout);
   s.c.relaxation_time = sc.relaxation_time;
   s.c.removal_density_floor = sc.drying.density_floor;
+  s.c.kernel = sc.kernel;
   if (sc.fast_settle) {
     s.c.viscosity_scale = sc.fast.viscosity_factor;
     s.c.osmosis_scale = sc.fast.osmosis_factor;

@@ -26,6 +26,7 @@ struct Scene {
   bool stop_on_failure = true;
   RunControl run;
   double relaxation_time = 0;  // [run] relaxation_time, for relaxation_damping
+  kernel::Kind kernel = kernel::Kind::Quartic;  // [run] kernel (D34)
   // [run] settle: "dynamics" integrates physical time to each equilibrium;
   // "fast" takes a quicker path ([run.fast]): turgid areas and perimeters
   // land within 1e-3 of the dynamics', pores and wrinkled dried states move

@@ -90,9 +90,9 @@ Consistency consistency_error(const State& s, const Neighbours& nb, int cell) {
   out.max_all = out.max_interior = -std::numeric_limits<double>::infinity();
   double sum_all = 0, sum_in = 0;
   for (int i = c.fluid_begin; i < c.fluid_begin + c.fluid_count; ++i) {
-    double S = s.p.mass[i] / s.p.rho2d[i] * kernel::W(0.0, s.h);
+    double S = s.p.mass[i] / s.p.rho2d[i] * kernel::W(0.0, s.h, s.c.kernel);
     for (const int* q = nb.begin(Family::FluidFluid, i); q != nb.end(Family::FluidFluid, i); ++q)
-      S += s.p.mass[*q] / s.p.rho2d[*q] * kernel::W((s.p.x.col(i) - s.p.x.col(*q)).norm(), s.h);
+      S += s.p.mass[*q] / s.p.rho2d[*q] * kernel::W((s.p.x.col(i) - s.p.x.col(*q)).norm(), s.h, s.c.kernel);
     const double e = S - 1.0;
     sum_all += e;
     out.min_all = std::min(out.min_all, e);

@@ -166,17 +166,15 @@ void Neighbours::build(const State& s) {
   update_sph_pairs(s);
 }
 
-void Neighbours::update_sph_pairs(const State& s) {
+// The pair table's kernel gradients, one loop per kernel so the pair loop
+// has no branch (decision D34).
+template <class Grad>
+void Neighbours::fill_sph_pairs(const State& s, const Grad& grad) {
   const int f = fi(Family::FluidFluid);
-  if (!req_.wanted[f]) return;
   const auto& off = off_[f];
   const auto& idx = idx_[f];
   const int n = s.p.size();
-  sph_len_.resize(n);
-  sph_j_.resize(idx.size());
-  sph_F_.resize(idx.size());
-  const double h = s.h, cut2 = 4.0 * h * h;
-  const kernel::GradOverR grad(h);
+  const double cut2 = 4.0 * s.h * s.h;
 #pragma omp parallel for schedule(static) if (n > kOmpParticles)
   for (int i = 0; i < n; ++i) {
     int w = off[i];
@@ -192,6 +190,19 @@ void Neighbours::update_sph_pairs(const State& s) {
     }
     sph_len_[i] = w - off[i];
   }
+}
+
+void Neighbours::update_sph_pairs(const State& s) {
+  const int f = fi(Family::FluidFluid);
+  if (!req_.wanted[f]) return;
+  const int n = s.p.size();
+  sph_len_.resize(n);
+  sph_j_.resize(idx_[f].size());
+  sph_F_.resize(idx_[f].size());
+  if (s.c.kernel == kernel::Kind::Quartic)
+    fill_sph_pairs(s, kernel::GradOverR(s.h));
+  else
+    fill_sph_pairs(s, kernel::GradOverRWendland(s.h));
 }
 
 }  // namespace drycell

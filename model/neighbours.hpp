@@ -60,6 +60,8 @@ class Neighbours {
   const double* sph_F(int i) const { return sph_F_.data() + off_[fi(Family::FluidFluid)][i]; }
 
  private:
+  template <class Grad>
+  void fill_sph_pairs(const State& s, const Grad& grad);
   static int fi(Family f) { return static_cast<int>(f); }
   int family_of(const State& s, int i, int j) const;
   NeighbourRequest req_;

@@ -3,6 +3,7 @@
 // between cells, and the scalar fields the effects share (h, Z, drying state).
 #include <vector>
 
+#include "kernel.hpp"
 #include "material.hpp"
 #include "particles.hpp"
 
@@ -33,6 +34,9 @@ struct Constants {
   // fluid particle below this rho/rho0 (the cell's total still follows X/X0);
   // 0: every particle loses the same fraction, as printed.
   double removal_density_floor = 0;
+  // [run] kernel (D34): the SPH kernel of the pair table and the consistency
+  // measure; the paper's quartic unless a case asks for Wendland C2.
+  kernel::Kind kernel = kernel::Kind::Quartic;
 };
 
 struct Cell {

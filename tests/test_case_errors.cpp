@@ -165,6 +165,17 @@ TEST_F(CaseErrors, NegativeTimeStep) {
   expect_error(error_of(p), p, "run.dt", "positive");
 }
 
+// [run] kernel (D34): the paper's quartic unless asked, Wendland C2 by name,
+// nothing else.
+TEST_F(CaseErrors, KernelIsTheQuarticUnlessACaseNamesWendland) {
+  EXPECT_EQ(load_scene(write_case(case_).string()).kernel, kernel::Kind::Quartic);
+  const Scene w = load_scene(write_case(edit(case_, "[run]\n", "[run]\nkernel = \"wendland_c2\"\n")).string());
+  EXPECT_EQ(w.kernel, kernel::Kind::WendlandC2);
+  EXPECT_EQ(scene_start_state(w).c.kernel, kernel::Kind::WendlandC2);
+  const fs::path p = write_case(edit(case_, "[run]\n", "[run]\nkernel = \"cubic\"\n"));
+  expect_error(error_of(p), p, "run.kernel", "one of: quartic, wendland_c2");
+}
+
 // [run] settle (docs/time-to-solution.md): a mode name, and [run.fast] only
 // where it applies, each factor within its range.
 TEST_F(CaseErrors, UnknownSettleMode) {

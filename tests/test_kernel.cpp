@@ -1,6 +1,7 @@
 // The quartic smoothing kernel (Liu, Liu & Lam 2003, model/kernel.hpp):
 // normalisation, support, derivative, and its moments on the square lattice
-// the fluid is set up on.
+// the fluid is set up on. The Wendland C2 option (D34): the same, and the
+// property it is there for (a Fourier transform that is nowhere negative).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -177,6 +178,77 @@ TEST(Kernel, LatticeSumErrorFallsWithSmoothingLength) {
     const double err = std::abs(sum - 1.0);
     EXPECT_LT(err, prev) << "h/x0 = " << f;
     prev = err;
+  }
+}
+
+// Wendland C2 (D34). W r is a polynomial of degree 6 on [0, 2h]: 8-point
+// Gauss-Legendre is exact.
+TEST(WendlandKernel, RadialIntegralIsOneAndSupportIs2h) {
+  for (double h : {1e-6, 5.6e-6, 1.0}) {
+    const double I = integrate([&](double r) { return 2 * kPi * r * kernel::W_wendland(r, h); }, 0.0, 2 * h, 4);
+    EXPECT_NEAR(I, 1.0, 1e-13) << "h = " << h;
+    EXPECT_EQ(kernel::W_wendland(2 * h, h), 0.0);
+    EXPECT_EQ(kernel::dWdr_over_r_wendland(2.5 * h, h), 0.0);
+    EXPECT_DOUBLE_EQ(kernel::W_wendland(0, h), 7.0 / (4 * kPi * h * h));
+  }
+  EXPECT_EQ(kernel::W(0.3, 1.0, kernel::Kind::WendlandC2), kernel::W_wendland(0.3, 1.0));
+  EXPECT_EQ(kernel::W(0.3, 1.0, kernel::Kind::Quartic), kernel::W(0.3, 1.0));
+}
+
+TEST(WendlandKernel, GradientIsTheDerivativeAndThePairTableFormAgrees) {
+  const double h = 2.0;
+  const kernel::GradOverRWendland grad(h);
+  for (int k = 1; k < 200; ++k) {
+    const double r = k * 0.01 * h, d = 1e-6 * h;
+    const double fd = (kernel::W_wendland(r + d, h) - kernel::W_wendland(r - d, h)) / (2 * d);
+    EXPECT_NEAR(kernel::dWdr_over_r_wendland(r, h) * r, fd, 1e-8 * std::abs(fd) + 1e-12) << "R = " << r / h;
+    EXPECT_NEAR(grad(r), kernel::dWdr_over_r_wendland(r, h), 1e-14 * std::abs(grad(r))) << "R = " << r / h;
+    EXPECT_LT(grad(r), 0.0) << "W falls monotonically: R = " << r / h;
+  }
+}
+
+// 2-D Fourier transform of either kernel at h = 1.
+double ft(double kappa, kernel::Kind kind) {
+  return integrate([&](double r) { return 2 * kPi * r * kernel::W(r, 1.0, kind) * std::cyl_bessel_j(0.0, kappa * r); },
+                   0.0, 2.0, 100);
+}
+
+// Why the option exists (Dehnen & Aly 2012): a kernel whose Fourier transform
+// goes negative lets particles pair at large h/spacing; Wendland C2's is
+// positive at every wave number. Scanned over kappa h in (0, 40]; the
+// quartic's most negative value and where it lies are recorded.
+TEST(WendlandKernel, FourierTransformIsNowhereNegativeUnlikeTheQuartic) {
+  double wmin = 1e9, qmin = 1e9, qat = 0;
+  for (int k = 1; k <= 400; ++k) {
+    const double kappa = 0.1 * k;
+    wmin = std::min(wmin, ft(kappa, kernel::Kind::WendlandC2));
+    const double q = ft(kappa, kernel::Kind::Quartic);
+    if (q < qmin) qmin = q, qat = kappa;
+  }
+  RecordProperty("quartic_ft_min", test::sci(qmin));
+  RecordProperty("quartic_ft_min_at_kappa_h", test::sci(qat));
+  RecordProperty("wendland_ft_min", test::sci(wmin));
+  EXPECT_GT(wmin, -1e-9);
+  EXPECT_LT(qmin, -1e-4) << "the quartic's transform is negative somewhere (at kappa h = " << qat << ")";
+}
+
+TEST(WendlandKernel, LatticeSumIsWithinTwoPercentAtTheSetUpSmoothingLength) {
+  // The price of the option: a larger density bias on the set-up lattice
+  // (h/x0 = 1.2) than the quartic's +0.83 %, and falling with h/x0.
+  const double x0 = 1e-5;
+  double prev = 1e9;
+  for (double f : {1.0, 1.2, 1.5, 2.0}) {
+    double sum = 0;
+    for (int j = -5; j <= 5; ++j)
+      for (int i = -5; i <= 5; ++i) sum += x0 * x0 * kernel::W_wendland(std::hypot(i * x0, j * x0), f * x0);
+    const double err = sum - 1.0;
+    if (f == 1.2) {
+      RecordProperty("lattice_sum_error_1.2", test::sci(err));
+      EXPECT_GT(err, 0.01);
+      EXPECT_LT(err, 0.02);
+    }
+    EXPECT_LT(std::abs(err), prev) << "h/x0 = " << f;
+    prev = std::abs(err);
   }
 }
 

@@ -35,7 +35,7 @@ class ArtificialStress final : public Effect {
     R_.assign(n, 0.0);
     for (int i = 0; i < n; ++i)
       if (p.is_fluid(i) && p.pressure[i] < 0) R_[i] = kEpsilon * -p.pressure[i] / (p.rho[i] * p.rho[i]);
-    const double inv_Wdp = 1.0 / kernel::W(std::sqrt(v), s.h);
+    const double inv_Wdp = 1.0 / kernel::W(std::sqrt(v), s.h, s.c.kernel);
 #pragma omp parallel for schedule(static) if (n > kOmpParticles)
     for (int i = 0; i < n; ++i) {
       const int m = nb.sph_count(i);
@@ -48,7 +48,7 @@ class ArtificialStress final : public Effect {
         const double Rij = R_[i] + R_[j];
         if (Rij == 0.0) continue;
         const Eigen::Vector2d d = p.x.col(i) - p.x.col(j);
-        double f = kernel::W(d.norm(), s.h) * inv_Wdp;
+        double f = kernel::W(d.norm(), s.h, s.c.kernel) * inv_Wdp;
         f *= f;
         f *= f;  // f^4
         acc += (p.mass[j] * Rij * f * F[k]) * d;
@@ -66,7 +66,7 @@ class ArtificialStress final : public Effect {
       if (s.p.is_fluid(i) && s.p.pressure[i] < pmin) pmin = s.p.pressure[i], rho = s.p.rho[i];
     const double v = s.mean_fluid_area();
     if (v == 0 || pmin == 0) return std::numeric_limits<double>::infinity();
-    const double f = kernel::W(0.0, s.h) / kernel::W(std::sqrt(v), s.h);
+    const double f = kernel::W(0.0, s.h, s.c.kernel) / kernel::W(std::sqrt(v), s.h, s.c.kernel);
     const double c2 = 4.0 * f * f * f * f * kEpsilon * -pmin / rho;
     return 0.25 * s.h / std::sqrt(c2);
   }
