@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "helpers.hpp"
+#include "model/measure.hpp"
 #include "model/registry.hpp"
 
 namespace drycell {
@@ -127,6 +128,31 @@ TEST(DensityDiffusion, SmoothsWithoutCreatingDensity) {
   }
   EXPECT_GE(gained, 4);
   EXPECT_LE(std::abs(weighted), 1e-12 * scale);
+}
+
+// The consistency measure sums the kernel the run uses (D34): on the set-up
+// lattice (h = 1.2 x0, equal volumes) a full-support particle reads the
+// quartic's lattice bias (+0.83 %) or Wendland C2's (+1.8 %), and the pair
+// table's gradients change with it.
+TEST(KernelChoice, TheConsistencyMeasureAndThePairTableUseTheRunsKernel) {
+  auto interior = [](kernel::Kind k, double& grad_sum) {
+    State s = test::make_state(test::apple(), 8, {1});
+    s.c.kernel = k;
+    Simulation sim(std::move(s), {"continuity", "smoothing_length"});
+    sim.compute_rates(1e-9);
+    const Neighbours& nb = sim.neighbours();
+    grad_sum = 0;
+    for (int i = 0; i < sim.state().p.size(); ++i)
+      for (int q = 0; q < nb.sph_count(i); ++q) grad_sum += nb.sph_F(i)[q];
+    return consistency_error(sim.state(), nb, 0);
+  };
+  double gq = 0, gw = 0;
+  const Consistency q = interior(kernel::Kind::Quartic, gq), w = interior(kernel::Kind::WendlandC2, gw);
+  ASSERT_GT(q.n_interior, 0);
+  ASSERT_EQ(q.n_interior, w.n_interior);
+  EXPECT_NEAR(q.mean_interior, 0.0083, 0.003);
+  EXPECT_NEAR(w.mean_interior, 0.0180, 0.003);
+  EXPECT_NE(gq, gw);
 }
 
 }  // namespace
