@@ -61,6 +61,10 @@ endif()
 # out. They run the same step loop, effects and guard the shorter tests run
 # under the sanitizers, only for longer, and would add most of the
 # sanitizer run's time.
+# Their timeout is a hang guard of its own: the seven-cell tissue took 68-79 s
+# alone and 120 s (timed out) beside another long test under `ctest -j 2` on a
+# loaded 2-core machine (2026-12-21).
+set(DRYCELL_LONG_TEST_TIMEOUT 360)
 set(DRYCELL_LONG_TESTS "HardCases.GrapePorousTissueDrivenToATenth:HardCases.PrescribedMoistureNeedsTheHalfStepDensity:FastSettle.TissueReachesTheDynamicsEquilibrium")
 gtest_discover_tests(drycell_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
@@ -71,7 +75,7 @@ gtest_discover_tests(drycell_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   DISCOVERY_TIMEOUT 30
   TEST_FILTER "${DRYCELL_LONG_TESTS}"
-  PROPERTIES TIMEOUT ${DRYCELL_TEST_TIMEOUT} ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE" LABELS no_sanitize)
+  PROPERTIES TIMEOUT ${DRYCELL_LONG_TEST_TIMEOUT} ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE" LABELS no_sanitize)
 
 # The report scripts under checkout paths of several lengths (a gnuplot string-length bug once
 # broke CI's report only; see the script).
