@@ -166,16 +166,21 @@ TEST(Kernel, LatticeMomentsAtInteriorPoint) {
   EXPECT_LT(grad.norm(), 1e-14 * gabs) << "sum grad W V = " << grad.transpose();
 }
 
+// sum_j x0^2 W(x_j) - 1 on a square lattice at h = f x0, the point on a site.
+double lattice_sum_error(kernel::Kind kind, double f) {
+  const double x0 = 1e-5;
+  double sum = 0;
+  for (int j = -5; j <= 5; ++j)
+    for (int i = -5; i <= 5; ++i) sum += x0 * x0 * kernel::W(std::hypot(i * x0, j * x0), f * x0, kind);
+  return sum - 1.0;
+}
+
 TEST(Kernel, LatticeSumErrorFallsWithSmoothingLength) {
   // The discretisation error of the lattice sum shrinks as more neighbours
   // enter the support: h/x0 = 1.0, 1.2, 1.5, 2.0.
-  const double x0 = 1e-5;
   double prev = 1e9;
   for (double f : {1.0, 1.2, 1.5, 2.0}) {
-    double sum = 0;
-    for (int j = -5; j <= 5; ++j)
-      for (int i = -5; i <= 5; ++i) sum += x0 * x0 * kernel::W(std::hypot(i * x0, j * x0), f * x0);
-    const double err = std::abs(sum - 1.0);
+    const double err = std::abs(lattice_sum_error(kernel::Kind::Quartic, f));
     EXPECT_LT(err, prev) << "h/x0 = " << f;
     prev = err;
   }
@@ -235,13 +240,9 @@ TEST(WendlandKernel, FourierTransformIsNowhereNegativeUnlikeTheQuartic) {
 TEST(WendlandKernel, LatticeSumIsWithinTwoPercentAtTheSetUpSmoothingLength) {
   // The price of the option: a larger density bias on the set-up lattice
   // (h/x0 = 1.2) than the quartic's +0.83 %, and falling with h/x0.
-  const double x0 = 1e-5;
   double prev = 1e9;
   for (double f : {1.0, 1.2, 1.5, 2.0}) {
-    double sum = 0;
-    for (int j = -5; j <= 5; ++j)
-      for (int i = -5; i <= 5; ++i) sum += x0 * x0 * kernel::W_wendland(std::hypot(i * x0, j * x0), f * x0);
-    const double err = sum - 1.0;
+    const double err = lattice_sum_error(kernel::Kind::WendlandC2, f);
     if (f == 1.2) {
       RecordProperty("lattice_sum_error_1.2", test::sci(err));
       EXPECT_GT(err, 0.01);
