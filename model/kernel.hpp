@@ -4,10 +4,11 @@
 //   W(R,h) = 15/(7 pi h^2) (2/3 - 9/8 R^2 + 19/24 R^3 - 5/32 R^4), R = r/h <= 2.
 // Wendland C2 (Wendland 1995; Dehnen & Aly 2012), an option:
 //   W(R,h) = 7/(4 pi h^2) (1 - R/2)^4 (2R + 1), R <= 2.
-// Why the option: the quartic kernel's particles pair up where h/spacing
-// grows (dried cells whose fluid no longer fills the wall polygon); the
-// Wendland kernels have a non-negative Fourier transform and cannot pair
-// (Dehnen & Aly 2012), at a density bias of about +1 to +2 % at h/spacing 1.2.
+// Why the option: the quartic's Fourier transform dips below zero (kappa h
+// near 8.4), Wendland C2's does not, so its particles cannot pair (Dehnen &
+// Aly 2012), at a density bias of +1.8 % on the lattice at h/spacing 1.2.
+// Measured: the dried cells' fluid clumps with it too, so that pairing is
+// not what clumps them (docs/consistency.md); the option stays for study.
 #include <numbers>
 
 namespace drycell::kernel {

@@ -135,19 +135,30 @@ TEST(DensityDiffusion, SmoothsWithoutCreatingDensity) {
 // quartic's lattice bias (+0.83 %) or Wendland C2's (+1.8 %), and the pair
 // table's gradients change with it.
 TEST(KernelChoice, TheConsistencyMeasureAndThePairTableUseTheRunsKernel) {
-  auto interior = [](kernel::Kind k, double& grad_sum) {
+  // grad_sum: the pair table's F summed; worst: its largest relative
+  // departure from the chosen kernel's (1/r) dW/dr at each pair's distance.
+  auto interior = [](kernel::Kind k, double& grad_sum, double& worst) {
     State s = test::make_state(test::apple(), 8, {1});
     s.c.kernel = k;
     Simulation sim(std::move(s), {"continuity", "smoothing_length"});
     sim.compute_rates(1e-9);
     const Neighbours& nb = sim.neighbours();
-    grad_sum = 0;
-    for (int i = 0; i < sim.state().p.size(); ++i)
-      for (int q = 0; q < nb.sph_count(i); ++q) grad_sum += nb.sph_F(i)[q];
-    return consistency_error(sim.state(), nb, 0);
+    const State& st = sim.state();
+    grad_sum = 0, worst = 0;
+    for (int i = 0; i < st.p.size(); ++i)
+      for (int q = 0; q < nb.sph_count(i); ++q) {
+        const double r = (st.p.x.col(i) - st.p.x.col(nb.sph_j(i)[q])).norm();
+        const double F = k == kernel::Kind::Quartic ? kernel::dWdr_over_r(r, st.h)
+                                                    : kernel::dWdr_over_r_wendland(r, st.h);
+        grad_sum += nb.sph_F(i)[q];
+        worst = std::max(worst, std::abs(nb.sph_F(i)[q] - F) / std::abs(F));
+      }
+    return consistency_error(st, nb, 0);
   };
-  double gq = 0, gw = 0;
-  const Consistency q = interior(kernel::Kind::Quartic, gq), w = interior(kernel::Kind::WendlandC2, gw);
+  double gq = 0, gw = 0, dq = 0, dw = 0;
+  const Consistency q = interior(kernel::Kind::Quartic, gq, dq), w = interior(kernel::Kind::WendlandC2, gw, dw);
+  EXPECT_LT(dq, 1e-12);
+  EXPECT_LT(dw, 1e-12);
   ASSERT_GT(q.n_interior, 0);
   ASSERT_EQ(q.n_interior, w.n_interior);
   EXPECT_NEAR(q.mean_interior, 0.0083, 0.003);
