@@ -103,7 +103,11 @@ Material load_material(const std::string& path) {
   m.wall_dry_fraction = cal.number("wall_dry_fraction", 0.0);
   if (m.wall_dry_fraction < 0 || m.wall_dry_fraction >= 1)
     cal.fail("wall_dry_fraction", "must be in [0, 1)");
-  m.osmosis_cell_mean = cal.choice("osmosis_pressure", {"particle", "cell_mean"}, std::string("particle")) == "cell_mean";
+  {
+    const std::string o = cal.choice("osmosis_pressure", {"particle", "cell_mean", "bulk_mean"}, std::string("particle"));
+    using O = Material::OsmosisPressure;
+    m.osmosis_pressure = o == "cell_mean" ? O::CellMean : o == "bulk_mean" ? O::BulkMean : O::Particle;
+  }
   m.cohesion_pressure = cal.positive("cohesion_pressure", 5e4);
   cal.finish();
   top.finish();

@@ -140,6 +140,8 @@ const std::vector<CellColumn>& cell_columns() {
       {C::nearest_neighbour_ratio, "nearest_neighbour_ratio", "1", [](const CR& r) -> CsvValue { return order(r).nearest_ratio; }, false, true},
       {C::fluid_mass_spread, "fluid_mass_spread", "1", [](const CR& r) -> CsvValue { return order(r).mass_spread; }, false, true},
       {C::h_over_spacing, "h_over_spacing", "1", [](const CR& r) -> CsvValue { return order(r).h_over_spacing; }, false, true},
+      // The pressure osmosis holds at -Pi (D25: the bulk fluid's), since 2026-12-22.
+      {C::turgor_pressure, "turgor_pressure_Pa", "Pa", [](const CR& r) -> CsvValue { return r.m.cells[r.k].turgor_pressure; }, false, true},
   }, static_cast<size_t>(C::count_), "cells.csv");
   return t;
 }

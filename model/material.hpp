@@ -35,9 +35,11 @@ struct Material {
   bool resolution_scaling = true; // rescale per-pair constants to other resolutions
   double attraction_range = 1.5;  // attraction acts for r0 < r <= range * r0
   double wall_dry_fraction = 0;   // fraction of wall mass that does not dry away
-  // Osmosis driven by each particle's pressure (eq. A.18 as printed) or by
-  // the cell's mean pressure (decision D25: keeps the fluid masses equal).
-  bool osmosis_cell_mean = false;
+  // What pressure drives osmosis (eq. A.18, decision D25): each particle's
+  // own (as printed), the cell's mean, or the mean of its bulk fluid (the
+  // particles no wall force reaches): the last two keep the masses equal.
+  enum class OsmosisPressure { Particle, CellMean, BulkMean };
+  OsmosisPressure osmosis_pressure = OsmosisPressure::Particle;
   // Tension the fluid_cohesion pairs carry in a dried cell (Pa; D30).
   double cohesion_pressure = 5e4;
 };

@@ -144,6 +144,21 @@ CellMetrics measure_cell(const State& s, const Neighbours& nb, int cell, bool wi
     M += s.p.mass[i];
   }
   m.pressure = P / c.fluid_count;
+  m.turgor_pressure = m.pressure;
+  if (s.mat.osmosis_pressure == Material::OsmosisPressure::BulkMean) {
+    // The same particles osmotic_mass_transfer averages (exact distances, so
+    // its neighbour lists and this scan of the cell's wall agree).
+    const double band2 = std::pow(osmosis_wall_band(s), 2);
+    double Pb = 0;
+    int nb_bulk = 0;
+    for (int i = c.fluid_begin; i < c.fluid_begin + c.fluid_count; ++i) {
+      bool near = false;
+      for (int k = c.wall_begin; k < c.wall_begin + c.wall_count && !near; ++k)
+        near = (s.p.x.col(k) - s.p.x.col(i)).squaredNorm() <= band2;
+      if (!near) Pb += s.p.pressure[i], ++nb_bulk;
+    }
+    if (nb_bulk) m.turgor_pressure = Pb / nb_bulk;
+  }
   m.fluid_mass = M;
   m.Z = c.Z;
   if (with_consistency && nb.has(Family::FluidFluid)) {
@@ -187,7 +202,7 @@ SystemMetrics measure(const State& s, const Neighbours& nb, bool with_consistenc
   for (int k = 0; k < nc; ++k) {
     out.mean_pressure += out.cells[k].pressure / nc;
     const double Pi = s.cells[k].Pi;
-    out.mean_residual += (Pi != 0 ? std::abs(out.cells[k].pressure + Pi) / std::abs(Pi) : 0.0) / nc;
+    out.mean_residual += (Pi != 0 ? std::abs(out.cells[k].turgor_pressure + Pi) / std::abs(Pi) : 0.0) / nc;
   }
   return out;
 }

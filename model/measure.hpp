@@ -45,6 +45,9 @@ struct CellMetrics {
   int cell = 0;
   Shape shape;
   double pressure = 0;    // mean fluid pressure (Pa)
+  // The pressure the osmotic law drives to -Pi (D25): the mean of the bulk
+  // fluid under osmosis_pressure = "bulk_mean", else the mean above.
+  double turgor_pressure = 0;
   double fluid_mass = 0;  // kg
   double Z = 0;           // cell height (m)
   Consistency consistency;
@@ -65,7 +68,7 @@ struct SystemMetrics {
   double fluid_mass = 0;      // kg, all cells
   double wall_mass = 0;       // kg, all cells
   double mean_pressure = 0;   // mean over cells of cell mean pressure
-  double mean_residual = 0;   // mean over cells of |P + Pi| / |Pi|
+  double mean_residual = 0;   // mean over cells of |P_turgor + Pi| / |Pi|
   double v_rms = 0;           // rms particle speed (m/s)
 };
 

@@ -46,7 +46,7 @@ bool EquilibriumDetector::sample(double t, const State& s, const SystemMetrics& 
   // walls and fluid jiggle by ~1e-4 of a cell area from sample to sample,
   // which says nothing about whether the state still drifts.
   if (sumA_.size() != nc) sumA_.assign(nc, 0.0), sumP_.assign(nc, 0.0);
-  for (size_t k = 0; k < nc; ++k) sumA_[k] += m.cells[k].shape.A, sumP_[k] += m.cells[k].pressure;
+  for (size_t k = 0; k < nc; ++k) sumA_[k] += m.cells[k].shape.A, sumP_[k] += m.cells[k].turgor_pressure;
   sumM_ += m.fluid_mass;
   ++nsum_;
   if (!have_start_) {

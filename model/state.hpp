@@ -92,4 +92,9 @@ struct State {
   double mean_fluid_area() const;
 };
 
+// The wall-fluid LJ band (repulsion below r0_wf, attraction to
+// attraction_range r0_wf, D6): the fluid within it of a wall particle of its
+// cell feels the wall; osmosis_pressure = "bulk_mean" averages the rest.
+inline double osmosis_wall_band(const State& s) { return s.mat.attraction_range * s.c.r0_wf; }
+
 }  // namespace drycell

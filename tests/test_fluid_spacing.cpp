@@ -51,7 +51,7 @@ TEST(FluidSpacingSmoothing, TwoLawsForHAreRefused) {
 TEST(CellMeanOsmosis, SameCellTotalEqualMasses) {
   auto run = [](bool cell_mean, double* spread) {
     Material m = test::apple();
-    m.osmosis_cell_mean = cell_mean;
+    m.osmosis_pressure = cell_mean ? Material::OsmosisPressure::CellMean : Material::OsmosisPressure::Particle;
     State s = test::make_state(m, 6, {1});
     const Cell& c = s.cells[0];
     // A pressure field that varies across the cell: density up by 0 to 1e-3.
@@ -77,6 +77,56 @@ TEST(CellMeanOsmosis, SameCellTotalEqualMasses) {
   EXPECT_LT(spread_cell, 2e-3);
   // The cell's total rate agrees to the density-pressure covariance, small.
   EXPECT_NEAR(per_cell, per_particle, 0.02 * std::abs(per_particle));
+}
+
+// "bulk_mean" (the library's law, D25): every particle of a cell takes in
+// water at the rate the mean pressure of its bulk fluid sets, the fluid
+// clear of the wall-fluid LJ band; a ring compressed against the wall does
+// not stop the inflation early (it did under "cell_mean": YoungLaplace.*).
+// The measured turgor pressure is the same mean.
+TEST(BulkMeanOsmosis, TheFluidClearOfTheWallSetsTheRate) {
+  Material m = test::apple();
+  m.osmosis_pressure = Material::OsmosisPressure::BulkMean;
+  State s = test::make_state(m, 8, {1});
+  const Cell& c = s.cells[0];
+  const double band2 = std::pow(osmosis_wall_band(s), 2);
+  auto near_wall = [&](const State& st, int i) {
+    for (int k = c.wall_begin; k < c.wall_begin + c.wall_count; ++k)
+      if ((st.p.x.col(k) - st.p.x.col(i)).squaredNorm() <= band2) return true;
+    return false;
+  };
+  // The ring next to the wall compressed by 1 %: its pressure far above the bulk's.
+  int n_ring = 0;
+  for (int i = c.fluid_begin; i < c.fluid_begin + c.fluid_count; ++i)
+    if (near_wall(s, i)) s.p.rho2d[i] *= 1.01, ++n_ring;
+  ASSERT_GT(n_ring, 0);
+  ASSERT_LT(n_ring, c.fluid_count);
+  auto rates = [&](Material::OsmosisPressure law) {
+    State st = s;
+    st.mat.osmosis_pressure = law;
+    Simulation sim(std::move(st), {"continuity", "equation_of_state", "osmotic_mass_transfer"});
+    sim.compute_rates(1e-9);
+    return std::make_pair(sim.state(), measure_cell(sim.state(), sim.neighbours(), 0, false));
+  };
+  const auto [b, mc] = rates(Material::OsmosisPressure::BulkMean);
+  const auto cell = rates(Material::OsmosisPressure::CellMean).first;
+  double P_bulk = 0, P_all = 0;
+  int n_bulk = 0;
+  for (int i = c.fluid_begin; i < c.fluid_begin + c.fluid_count; ++i) {
+    P_all += b.p.pressure[i];
+    if (!near_wall(b, i)) P_bulk += b.p.pressure[i], ++n_bulk;
+  }
+  P_bulk /= n_bulk, P_all /= c.fluid_count;
+  ASSERT_GT(P_all - P_bulk, 1e4);  // the ring raises the cell mean by > 10 kPa
+  // Same rate per unit density everywhere, set by the bulk: the ratio of the
+  // two laws' rates is (P_bulk + Pi) / (P_all + Pi) in every particle.
+  const double Pi = b.cells[0].Pi;
+  for (int i = c.fluid_begin; i < c.fluid_begin + c.fluid_count; ++i) {
+    const double r_bulk = b.p.dmass[i] / b.p.rho[i], r_cell = cell.p.dmass[i] / cell.p.rho[i];
+    EXPECT_NEAR(r_bulk / r_cell, (P_bulk + Pi) / (P_all + Pi), 1e-9) << "particle " << i;
+  }
+  EXPECT_NEAR(mc.turgor_pressure, P_bulk, 1e-9 * std::abs(P_bulk));
+  EXPECT_NEAR(mc.pressure, P_all, 1e-9 * std::abs(P_all));
 }
 
 // The artificial stress acts only where the fluid is in tension: on a fluid

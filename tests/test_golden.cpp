@@ -15,6 +15,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "case_text.hpp"
@@ -180,8 +181,10 @@ INSTANTIATE_TEST_SUITE_P(Registry, GoldenEffect, ::testing::ValuesIn(registry_na
 // loop for 300 steps, every listed effect, the guard and the detector: of its
 // fresh state (x = 1), or of a dried state x from the set-up state taken as
 // the fresh reference (the dried effects and the drying ramp running).
-void golden_run(const std::string& case_file, const std::string& golden, double x = 1.0) {
+void golden_run(const std::string& case_file, const std::string& golden, double x = 1.0,
+                const std::function<void(Scene&)>& change = {}) {
   Scene sc = load_scene(test::source_path(case_file));
+  if (change) change(sc);
   sc.run.max_steps = 300;
   // The physical dynamics, whatever path the library case settles by (D31):
   // this file pins the equations, not the settle mode.
@@ -222,6 +225,18 @@ void golden_run(const std::string& case_file, const std::string& golden, double 
 // first golden (the numbers unchanged when the library's default changed).
 TEST(GoldenRun, PorousTissueThreeHundredSteps) {
   golden_run("cases/turgor/tissue/apple_porous20_turgor_quick.toml", "run_apple_porous20_300.txt");
+}
+
+// The turgor twin as the library ran it until 2026-12-22: per-particle
+// osmosis (eq. A.18 as printed, D25) and the lagged density update (D24).
+// The file pinned before the change, unchanged to the bit, so both options
+// still compute what they did.
+TEST(GoldenRun, PerParticleOsmosisThreeHundredSteps) {
+  golden_run("cases/turgor/tissue/apple_porous20_turgor_quick.toml", "run_apple_porous20_particle_osmosis_300.txt", 1.0,
+             [](Scene& sc) {
+               sc.material.osmosis_pressure = Material::OsmosisPressure::Particle;
+               sc.run.half_step_density = false;
+             });
 }
 
 // The library's default reading (prescribed moisture, the half-step density

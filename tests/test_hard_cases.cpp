@@ -69,6 +69,9 @@ TEST(HardCases, SeparateSpringLimitsBlowUpCombinedDoNot) {
 // reaches equilibrium with v_{n+1/2} ("half_step", decision D24).
 TEST(HardCases, PrescribedMoistureNeedsTheHalfStepDensity) {
   Scene sc = load_scene(source_path("cases/turgor/single_cell/apple_x03_turgor_coarse.toml"));
+  // Per-particle osmosis damps the lagged mode in the fresh inflation (the
+  // test below), so the failure shown here is the dried state's own.
+  sc.material.osmosis_pressure = Material::OsmosisPressure::Particle;
   sc.states = {1.0, 0.8};
   sc.drying.reading = DryingReading::PrescribedMoisture;
   std::erase(sc.effects_dried, std::string("osmotic_mass_transfer"));
@@ -89,6 +92,31 @@ TEST(HardCases, PrescribedMoistureNeedsTheHalfStepDensity) {
       EXPECT_TRUE(dried.result.diag.unstable) << "the lagged density was expected to fail here: "
                                               << dried.result.stop_reason;
       RecordProperty("lagged_failure", dried.result.diag.message);
+    }
+  }
+  fs::remove_all(dir);
+}
+
+// Why every library case runs the half-step density (2026-12-22): with the
+// library's equal-mass osmosis ("bulk_mean", D25) nothing damps the lagged
+// update's density mode any more, and the fresh apple cell inflating under
+// it runs away within some 1,000 steps; with the half step it reaches
+// turgor equilibrium.
+TEST(HardCases, EqualMassOsmosisNeedsTheHalfStepDensity) {
+  Scene sc = load_scene(source_path("cases/turgor/single_cell/apple_fresh_turgor_coarse.toml"));
+  ASSERT_EQ(sc.material.osmosis_pressure, Material::OsmosisPressure::BulkMean);
+  const fs::path dir = test::fresh_temp_dir("drycell_hard_equal_mass");
+  for (bool half_step : {false, true}) {
+    sc.run.half_step_density = half_step;
+    const SweepResult res = test::run_scene_in(sc, dir);
+    ASSERT_EQ(res.states.size(), 1u);
+    const auto& fresh = res.states[0].result;
+    if (half_step) {
+      EXPECT_FALSE(fresh.diag.unstable) << fresh.diag.message;
+      EXPECT_TRUE(fresh.equilibrium) << fresh.stop_reason;
+    } else {
+      EXPECT_TRUE(fresh.diag.unstable) << "the lagged density was expected to fail here: " << fresh.stop_reason;
+      EXPECT_LT(fresh.steps, 20000);
     }
   }
   fs::remove_all(dir);

@@ -45,7 +45,8 @@ TEST(RunTables, HeadersAreThoseOfExistingRunFolders) {
             "cell,slot,on_boundary,A_m2,P_m,D_m,R,major_m,minor_m,EL,C,A_over_A0,P_over_P0,D_over_D0,R_over_R0,"
             "EL_over_EL0,C_over_C0,pressure_Pa,fluid_mass_kg,x_over_x0_measured,Z_m,consistency_interior_mean,"
             "consistency_interior_min,consistency_interior_max,consistency_all_mean,consistency_all_min,"
-            "consistency_all_max,n_interior,fluid_fill,nearest_neighbour_ratio,fluid_mass_spread,h_over_spacing\n");
+            "consistency_all_max,n_interior,fluid_fill,nearest_neighbour_ratio,fluid_mass_spread,h_over_spacing,"
+            "turgor_pressure_Pa\n");
   // An unstable state's row has every measured column NaN: the 22 between
   // the nominal X/X0 and the run columns.
   int measured = 0;

@@ -72,16 +72,20 @@ def effects_block(effects):
     return f"[effects]\nlist = [{items}]\n"
 
 
-def run_block(r, relaxation=None, checkpoint=None, half_step=False):
+def run_block(r, relaxation=None, checkpoint=None, turgor=False):
     extra = f"relaxation_time = {relaxation}\n" if relaxation else ""
-    if half_step:
+    # Every library case, both readings (issue 13 point 1). The lagged update
+    # (still an option) was the turgor-controlled default while per-particle
+    # osmosis damped the density mode it feeds; with cell-mean osmosis (D25)
+    # a fresh cell inflating under it runs away within 1,000 steps.
+    if turgor:
+        extra += ('# The half-step density update (D24), as under prescribed moisture: with\n'
+                  '# cell-mean osmosis (D25) the lagged one runs away in the fresh inflation.\n'
+                  'density_update = "half_step"\n')
+    else:
         extra += ('# The half-step density update (D24): the prescribed-moisture reading is\n'
                   '# unstable with the lagged one (docs/stability.md).\n'
                   'density_update = "half_step"\n')
-    else:
-        extra += ('# The lagged density update (D24), as every turgor-controlled result in\n'
-                  '# docs/ was measured (osmosis damps the mode it feeds).\n'
-                  'density_update = "lagged"\n')
     if checkpoint:
         extra += ("# A long sweep: OUT/checkpoint.bin every so many steps; continue an\n"
                   "# interrupted run with `drycell run CASE --out OUT --resume`.\n"
@@ -159,7 +163,7 @@ reading = "turgor_controlled"
 turgor_exponent = 1.0
 ramp_time = 2e-5
 
-{run_block(r)}
+{run_block(r, turgor=True)}
 {effects_block(SINGLE_EFFECTS)}""")
 
 
@@ -186,7 +190,7 @@ turgor_exponent = 1.0
 ramp_time = 2e-5
 on_failure = "stop"
 
-{run_block(r, RELAXATION_TIME, 50000 if res == 'paper' else None)}
+{run_block(r, RELAXATION_TIME, 50000 if res == 'paper' else None, turgor=True)}
 {effects_block(TISSUE_EFFECTS)}""")
 
 
@@ -212,7 +216,7 @@ turgor_exponent = 1.0
 ramp_time = 2e-5
 on_failure = "stop"
 
-{run_block(r, RELAXATION_TIME)}
+{run_block(r, RELAXATION_TIME, turgor=True)}
 {effects_block(TISSUE_EFFECTS)}""")
 
 
@@ -277,7 +281,7 @@ fluid_wall_gap = 1.0
 [drying]
 states = {states}
 {DRYING_PRESCRIBED if variant == "sweep" or len(states) == 1 else drying_one_state(states[-1])}
-{run_block(r, half_step=True)}
+{run_block(r)}
 {effects_block(PRESCRIBED_EFFECTS)}{DRIED_LISTS}""")
 
 
@@ -316,7 +320,7 @@ material = "../materials/{mat}.toml"
 [drying]
 states = {sweep}
 {DRYING_PRESCRIBED}
-{run_block(r, RELAXATION_TIME, 50000, half_step=True)}
+{run_block(r, RELAXATION_TIME, 50000)}
 {effects_block(tissue_effects)}{DRIED_LISTS}""")
         r = dict(TISSUE_RES["quick"], max_steps=2000000)
         name = f"{mat}_mini_quick"
@@ -332,7 +336,7 @@ material = "../materials/{mat}.toml"
 [drying]
 states = [1.0, 0.6]
 {drying_one_state(0.6)}
-{run_block(r, RELAXATION_TIME, half_step=True)}
+{run_block(r, RELAXATION_TIME)}
 {effects_block(tissue_effects)}{DRIED_LISTS}""")
 
 
