@@ -63,10 +63,10 @@ HoopBalance hoop_balance(Material::OsmosisPressure law) {
   // truncated SPH support next to the wall: there the pressure pairs' virial
   // falls to 0.79 of 2 P Z A_f at 6 a side, 0.90 at 12.)
   const double tol = 0.5 * s.c.x0 / r_f + 0.01;
-  std::cout << "[ Young-Laplace ] law " << static_cast<int>(law) << ": P = " << P << " Pa, Z = " << Z << " m, T = " << T << " N, r_f = " << r_f
-                                 << " m (P Z r_f / T = " << ratio_f << "), r_w = " << r_w
-                                 << " m (P Z r_w / T = " << ratio_w << "), x0 = " << s.c.x0 << " m, steps "
-                                 << res.steps << ", mean fluid pressure " << m.pressure << " Pa\n";
+  std::cout << "[ Young-Laplace ] law " << static_cast<int>(law) << ": P = " << P << " Pa, Z = " << Z
+            << " m, T = " << T << " N, r_f = " << r_f << " m (P Z r_f / T = " << ratio_f << "), r_w = " << r_w
+            << " m (P Z r_w / T = " << ratio_w << "), x0 = " << s.c.x0 << " m, steps " << res.steps
+            << ", mean fluid pressure " << m.pressure << " Pa\n";
   return {ratio_f, tol};
 }
 

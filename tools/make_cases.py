@@ -76,11 +76,12 @@ def run_block(r, relaxation=None, checkpoint=None, turgor=False):
     extra = f"relaxation_time = {relaxation}\n" if relaxation else ""
     # Every library case, both readings (issue 13 point 1). The lagged update
     # (still an option) was the turgor-controlled default while per-particle
-    # osmosis damped the density mode it feeds; with cell-mean osmosis (D25)
-    # a fresh cell inflating under it runs away within 1,000 steps.
+    # osmosis damped the density mode it feeds; with the library's equal-mass
+    # osmosis (D25, bulk_mean) a fresh cell inflating under it runs away
+    # within 1,000 steps.
     if turgor:
         extra += ('# The half-step density update (D24), as under prescribed moisture: with\n'
-                  '# cell-mean osmosis (D25) the lagged one runs away in the fresh inflation.\n'
+                  '# equal-mass osmosis (D25) the lagged one runs away in the fresh inflation.\n'
                   'density_update = "half_step"\n')
     else:
         extra += ('# The half-step density update (D24): the prescribed-moisture reading is\n'

@@ -4,11 +4,11 @@
 // With [calibration] osmosis_pressure = "cell_mean" the cell's mean pressure
 // drives every particle (D25): the cell takes in the same water, but the
 // particle masses stay equal instead of spreading 3-5 times within a cell.
-// "bulk_mean" takes the mean over the cell's bulk fluid, the particles no
-// wall-fluid LJ force reaches: the ring in LJ contact is compressed by the
-// wall (400 kPa against 140 kPa inside, fresh apple cell), and the cell mean
-// then stops the inflation with its bulk, which is what the wall carries
-// (Young-Laplace), 30 % below the turgor -Pi.
+// "bulk_mean" (the library's) takes the mean over the cell's bulk fluid,
+// the particles no wall-fluid LJ force reaches: the wall compresses the ring
+// in LJ contact (400 kPa against 140 kPa inside, fresh apple cell), so the
+// cell mean stops the inflation with the bulk, which is what the wall
+// carries (Young-Laplace), 30 % below the turgor -Pi.
 #include <cmath>
 
 #include "effects.hpp"
