@@ -35,6 +35,7 @@ add_executable(drycell_tests
   test_study_report.cpp
   test_report_figures.cpp
   test_report_pages.cpp
+  test_calibration_table.cpp
   test_run_tables.cpp
   test_registry.cpp
   test_settle.cpp

@@ -146,13 +146,14 @@ TEST(ReportPages, ContentsNumbersThePagesInTheirOrder) {
   int checks_pages = 0;
   for (const auto& f : p.text) checks_pages += f.name.rfind("page_checks_", 0) == 0;
   ASSERT_GT(checks_pages, 1);  // 60 checks with reasons do not fit one page
-  ASSERT_EQ(list.size(), 1 + 2 + 3 + checks_pages + 1u);
+  ASSERT_EQ(list.size(), 1 + 2 + 3 + checks_pages + 1 + 1u);
   EXPECT_EQ(list[0], "name,script,kind");
   EXPECT_EQ(list[1], "page_verdicts_01,text_page.gp,text");
   EXPECT_EQ(list[2], "page_contents_01,text_page.gp,text");
   EXPECT_EQ(list[3], "fig_a,x.gp,figure");
   EXPECT_EQ(list[6], "page_checks_01,text_page.gp,text");
-  EXPECT_EQ(list.back(), "page_runs_01,text_page.gp,text");
+  EXPECT_EQ(list[list.size() - 2], "page_runs_01,text_page.gp,text");
+  EXPECT_EQ(list.back(), "page_calibration_01,text_page.gp,text");
   const auto contents = texts(p.text[1].data);
   auto line_of = [&](const std::string& what) {
     for (const auto& l : contents)
@@ -165,6 +166,8 @@ TEST(ReportPages, ContentsNumbersThePagesInTheirOrder) {
   EXPECT_EQ(line_of("Appendix A").substr(0, 5), "6  Ap");
   EXPECT_EQ(line_of("Appendix B").substr(0, 3 + std::to_string(6 + checks_pages).size()),
             std::to_string(6 + checks_pages) + "  A");
+  EXPECT_EQ(line_of("Appendix C").substr(0, 3 + std::to_string(7 + checks_pages).size()),
+            std::to_string(7 + checks_pages) + "  A");
   EXPECT_NE(line_of("Title fig_a").find("fig_a.png"), std::string::npos);
   // Each appendix page says which page of how many it is.
   EXPECT_NE(texts(p.text[2].data)[0].find("(page 1/" + std::to_string(checks_pages) + ")"), std::string::npos);

@@ -1,5 +1,5 @@
 add_library(drycell_validation STATIC results.cpp reference.cpp checks.cpp runner.cpp profile.cpp report_data.cpp report_pages.cpp
-  readings.cpp settling.cpp
+  readings.cpp settling.cpp calibration_table.cpp
   checks/verdict.cpp checks/case_set.cpp checks/measures.cpp checks/units.cpp checks/health.cpp checks/literature.cpp
   checks/claims.cpp
   figures/figure_data.cpp figures/series.cpp figures/metrics_figure.cpp figures/sweep_figures.cpp

@@ -14,6 +14,7 @@
 #include "io/provenance.hpp"
 #include "io/run_folder.hpp"
 #include "figures/report_figures.hpp"
+#include "calibration_table.hpp"
 #include "readings.hpp"
 #include "report_pages.hpp"
 
@@ -92,7 +93,7 @@ std::string runs_line(const std::vector<CaseRun>& runs) {
 }
 
 std::string summary_md(const std::vector<CaseRun>& runs, const std::vector<CheckResult>& cs, const ReportOptions& opt,
-                       const std::vector<std::pair<CaseRun, std::string>>& stability) {
+                       const std::vector<std::pair<CaseRun, std::string>>& stability, const CalibrationTable& cal) {
   std::ostringstream o;
   int pass = 0, fail = 0, inc = 0, na = 0, req_fail = 0;
   for (const auto& c : cs) {
@@ -132,6 +133,7 @@ std::string summary_md(const std::vector<CaseRun>& runs, const std::vector<Check
   o << settling_md(runs);
   o << readings_md(runs, opt.ref ? *opt.ref : Reference{}, opt.judged_reading);
   if (!opt.accuracy_md.empty()) o << "\n" << opt.accuracy_md;
+  o << calibration_md(cal);
   o << "\n## Why each tolerance\n\n";
   std::string last;
   for (const auto& c : cs)
@@ -295,7 +297,8 @@ std::string findings_txt(const std::vector<CaseRun>& runs, const std::vector<Che
 namespace {
 
 PagesInput pages_input(const std::vector<CaseRun>& runs, const std::vector<CheckResult>& checks,
-                       const ReportOptions& opt, const FigureSet& figures, const std::string& findings) {
+                       const ReportOptions& opt, const FigureSet& figures, const std::string& findings,
+                       const CalibrationTable& cal) {
   PagesInput in;
   in.root = opt.root, in.out_dir = opt.out_dir, in.data_dir = opt.out_dir + "/data";
   in.profile = opt.profile, in.description = opt.description, in.runs_line = runs_line(runs);
@@ -306,6 +309,14 @@ PagesInput pages_input(const std::vector<CaseRun>& runs, const std::vector<Check
   in.checks = checks;
   in.runs_header = runs_header(), in.runs_rows = runs_rows(runs);
   in.figures = figures.figures, in.skipped = figures.skipped;
+  in.calibration_header = calibration_header(), in.calibration_rows = calibration_text_rows(cal);
+  for (const auto& u : cal.unreadable) in.calibration_notes.push_back("Not shown (could not be read): " + u);
+  in.calibration_notes.push_back(
+      cal.rows.empty() ? "No calibration study has been run on this machine: drycell-study "
+                         "studies/calibration_cells.toml (single cells, minutes) or calibration_tissues.toml "
+                         "(tissues, hours) writes one; docs/calibration.md holds the measured tables."
+                       : "From the calibration studies under runs/studies/ on this machine, one constant varied at "
+                         "a time, at each study's driest state; @ the revision the study's runs were made by.");
   return in;
 }
 
@@ -318,7 +329,9 @@ void write_report_data(const std::vector<CaseRun>& runs, const std::vector<Check
   const Reference none;
   const Reference& ref = opt.ref ? *opt.ref : none;
   const auto stability = stability_runs(runs, opt.root, opt.profile);
+  const CalibrationTable cal = read_calibration_studies(opt.root);
   atomic_write(data + "/sweeps.csv", sweeps_csv(runs));
+  atomic_write(data + "/calibration.csv", calibration_csv(cal));
   atomic_write(data + "/checks.csv", checks_csv(checks));
   atomic_write(data + "/runs.csv", runs_csv(runs));
   atomic_write(data + "/group_verdicts.csv", group_verdicts_csv(checks));
@@ -328,8 +341,8 @@ void write_report_data(const std::vector<CaseRun>& runs, const std::vector<Check
   // the PDF's page list (pages.csv), the only list make_report.sh reads.
   const FigureSet figures = report_figures(runs, verdict_matrix_csv(checks), ref, stability, opt.extra_figures);
   write_figures(data, figures);
-  write_pages(data, report_pages(pages_input(runs, checks, opt, figures, findings)));
-  atomic_write(opt.out_dir + "/summary.md", summary_md(runs, checks, opt, stability));
+  write_pages(data, report_pages(pages_input(runs, checks, opt, figures, findings, cal)));
+  atomic_write(opt.out_dir + "/summary.md", summary_md(runs, checks, opt, stability, cal));
 }
 
 int make_figures(const ReportOptions& opt) {

@@ -83,7 +83,7 @@ TextFlow verdict_page(const PagesInput& in) {
 
 // The contents: page 1, each figure's page (a blank line where the section
 // changes: replicas, then the summary), the appendix.
-TextFlow contents_page(const PagesInput& in, int first_figure, int appendix_a, int appendix_b) {
+TextFlow contents_page(const PagesInput& in, int first_figure, int appendix_a, int appendix_b, int appendix_c) {
   TextFlow f;
   f.title = "Contents";
   f.lines_per_page = kTableLines;
@@ -99,6 +99,7 @@ TextFlow contents_page(const PagesInput& in, int first_figure, int appendix_a, i
   rows.push_back({});
   rows.push_back({std::to_string(appendix_a), "Appendix A: the full check table", ""});
   rows.push_back({std::to_string(appendix_b), "Appendix B: the run table", ""});
+  rows.push_back({std::to_string(appendix_c), "Appendix C: calibration sensitivity (studies on this machine)", ""});
   const Table t({{"page", 5, true}, {"title", 84, false, true}, {"PNG", 20}}, rows, line_width(f.font));
   f.page_header = t.header();
   for (const auto& r : rows) f.blocks.push_back(r.empty() ? Block{Line{}} : t.row(r));
@@ -154,6 +155,24 @@ TextFlow runs_appendix(const PagesInput& in) {
   return f;
 }
 
+TextFlow calibration_appendix(const PagesInput& in) {
+  TextFlow f;
+  f.title = "Appendix C: calibration sensitivity  (" + project_path(in.data_dir + "/calibration.csv", in.root) + ")";
+  f.lines_per_page = kTableLines;
+  const int w = line_width(f.font);
+  for (const auto& n : in.calibration_notes)
+    for (auto& l : paragraph(relative_in(n, in.root), w)) f.first_page.push_back(l);
+  if (in.calibration_rows.empty()) return f;
+  const int widths[] = {30, 6, 9, 16, 18, 26, 8, 18, 18};
+  std::vector<Column> cols;
+  for (std::size_t i = 0; i < in.calibration_header.size(); ++i)
+    cols.push_back(Column{in.calibration_header[i], i < 9 ? widths[i] : 10, i >= 6});
+  const Table t(cols, in.calibration_rows, w);
+  f.page_header = t.header();
+  for (const auto& r : in.calibration_rows) f.blocks.push_back(t.row(r));
+  return f;
+}
+
 std::string page_name(const std::string& part, std::size_t i) {
   char n[64];
   std::snprintf(n, sizeof n, "page_%s_%02zu", part.c_str(), i + 1);
@@ -173,11 +192,13 @@ ReportPages report_pages(const PagesInput& in) {
   const auto verdicts = paginate(verdict_page(in));
   const auto checks = paginate(checks_appendix(in));
   const auto runs = paginate(runs_appendix(in));
-  const int contents_pages = static_cast<int>(paginate(contents_page(in, 0, 0, 0)).size());
+  const auto calibration = paginate(calibration_appendix(in));
+  const int contents_pages = static_cast<int>(paginate(contents_page(in, 0, 0, 0, 0)).size());
   const int first_figure = static_cast<int>(verdicts.size()) + contents_pages + 1;
   const int appendix_a = first_figure + static_cast<int>(in.figures.size());
   const int appendix_b = appendix_a + static_cast<int>(checks.size());
-  const auto contents = paginate(contents_page(in, first_figure, appendix_a, appendix_b));
+  const int appendix_c = appendix_b + static_cast<int>(runs.size());
+  const auto contents = paginate(contents_page(in, first_figure, appendix_a, appendix_b, appendix_c));
 
   ReportPages out;
   out.list = "name,script,kind\n";
@@ -192,6 +213,7 @@ ReportPages report_pages(const PagesInput& in) {
   for (const auto& fig : in.figures) out.list += fig.name + "," + fig.script + ",figure\n";
   add("checks", checks);
   add("runs", runs);
+  add("calibration", calibration);
   return out;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // The text pages of validation.pdf (issue 17 points 5 and 8), laid out by the
 // C++: page 1 (verdict by check group, findings, skipped figures), the
-// contents with page numbers, and the appendix tables (checks, runs). Each
+// contents with page numbers, and the appendix tables (checks, runs,
+// calibration studies). Each
 // page is one file data/<name>.dat that reports/text_page.gp draws as it is;
 // data/pages.csv lists every page of the PDF in order, text and figures, so
 // reports/make_report.sh only calls gnuplot.
@@ -34,6 +35,11 @@ struct PagesInput {
   std::vector<CheckResult> checks;
   std::vector<std::string> runs_header;             // runs.csv's columns
   std::vector<std::vector<std::string>> runs_rows;  // its rows
+  // Appendix C, the calibration studies on this machine (calibration_table.hpp);
+  // the notes say what is missing or could not be read.
+  std::vector<std::string> calibration_header;
+  std::vector<std::vector<std::string>> calibration_rows;
+  std::vector<std::string> calibration_notes;
   std::vector<Figure> figures;                      // in page order (figures.csv)
   std::vector<std::pair<std::string, std::string>> skipped;  // figures not drawn: name, reason
 };
