@@ -128,18 +128,21 @@ std::vector<std::vector<std::string>> calibration_text_rows(const CalibrationTab
   return rows;
 }
 
+std::string calibration_note(const CalibrationTable& t) {
+  if (t.rows.empty())
+    return "No calibration study has been run on this machine. drycell-study studies/calibration_cells.toml "
+           "(single cells, minutes) or studies/calibration_tissues.toml (tissues, hours) writes one; "
+           "docs/calibration.md holds the measured tables.";
+  return "How the metrics move with the constants the paper leaves open (issue 13 point 6, docs/calibration.md), "
+         "one varied at a time, at each study's driest state, from the calibration studies under runs/studies/ on "
+         "this machine; @ the revision their runs were made by (make validate does not re-run a study).";
+}
+
 std::string calibration_md(const CalibrationTable& t) {
   std::ostringstream o;
-  o << "\n## Calibration sensitivity\n\n"
-       "How the metrics move with the constants the paper leaves open (issue 13 point 6, docs/calibration.md), one "
-       "varied at a time, from the calibration studies run on this machine (`drycell-study "
-       "studies/calibration_*.toml`; `@` the revision their runs were made by: a study older than the program "
-       "shown above is not re-run by `make validate`). Outputs at the study's driest state.\n\n";
+  o << "\n## Calibration sensitivity\n\n" << calibration_note(t) << "\n\n";
   for (const auto& u : t.unreadable) o << "Not shown (could not be read): " << u << "\n\n";
-  if (t.rows.empty()) {
-    o << "No calibration study has been run on this machine.\n";
-    return o.str();
-  }
+  if (t.rows.empty()) return o.str();
   const auto head = calibration_header();
   o << "|";
   for (const auto& h : head) o << " " << h << " |";

@@ -31,6 +31,9 @@ CalibrationTable read_calibration_studies(const std::string& root);
 // its header and rows as text.
 std::string calibration_csv(const CalibrationTable& t);
 std::string calibration_md(const CalibrationTable& t);
+// What the table is, or that there is none and how to make one: the same
+// sentence heads the summary.md section and the PDF's appendix.
+std::string calibration_note(const CalibrationTable& t);
 std::vector<std::string> calibration_header();
 std::vector<std::vector<std::string>> calibration_text_rows(const CalibrationTable& t);
 

@@ -311,12 +311,7 @@ PagesInput pages_input(const std::vector<CaseRun>& runs, const std::vector<Check
   in.figures = figures.figures, in.skipped = figures.skipped;
   in.calibration_header = calibration_header(), in.calibration_rows = calibration_text_rows(cal);
   for (const auto& u : cal.unreadable) in.calibration_notes.push_back("Not shown (could not be read): " + u);
-  in.calibration_notes.push_back(
-      cal.rows.empty() ? "No calibration study has been run on this machine: drycell-study "
-                         "studies/calibration_cells.toml (single cells, minutes) or calibration_tissues.toml "
-                         "(tissues, hours) writes one; docs/calibration.md holds the measured tables."
-                       : "From the calibration studies under runs/studies/ on this machine, one constant varied at "
-                         "a time, at each study's driest state; @ the revision the study's runs were made by.");
+  in.calibration_notes.push_back(calibration_note(cal));
   return in;
 }
 
