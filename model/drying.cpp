@@ -42,6 +42,12 @@ double cell_lowest_density_ratio(const State& s, const Cell& c) {
   return c.fluid_count > 0 ? low / s.mat.rho0 : 1.0;
 }
 
+double cell_mean_pressure(const State& s, const Cell& c) {
+  double sum = 0;
+  for (int q = 0; q < c.fluid_count; ++q) sum += s.p.pressure[c.fluid_begin + q];
+  return c.fluid_count > 0 ? sum / c.fluid_count : 0.0;
+}
+
 void pace_dryness(State& s, const DryingControl& d, double x_from, double x_to, double dt) {
   const double rate = d.ramp_time > 0 ? (x_to - x_from) / d.ramp_time : 0.0;
   for (Cell& c : s.cells) {

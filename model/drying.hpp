@@ -46,6 +46,8 @@ std::pair<int, double> longest_wait(const State& s);
 // Mean and lowest rho/rho0 of a cell's fluid.
 double cell_density_ratio(const State& s, const Cell& c);
 double cell_lowest_density_ratio(const State& s, const Cell& c);
+// Mean pressure of a cell's fluid (Pa; 0 for a cell without fluid).
+double cell_mean_pressure(const State& s, const Cell& c);
 
 // The fresh equilibrium becomes the reference of the dried states:
 // L'0 = element lengths now, fresh fluid masses = masses now.

@@ -1,5 +1,7 @@
 #include "monitors.hpp"
 
+#include "drying.hpp"
+
 #include <cmath>
 #include <Eigen/Geometry>
 #include <sstream>
@@ -139,8 +141,17 @@ Diagnostic fail(const State& s, const char* check, int cell, int particle, doubl
   d.particle = particle;
   d.value = value;
   std::ostringstream o;
-  o << check << " at step " << s.step << ", t = " << s.time << " s, cell " << cell << ", particle " << particle
-    << ": " << msg;
+  o << check << " at step " << s.step << ", t = " << s.time << " s, cell " << cell << ", particle " << particle;
+  if (particle >= 0) o << (s.p.is_fluid(particle) ? " (fluid)" : " (wall)");
+  o << ": " << msg;
+  // The cell's fluid beside the fault: a wall that gives way under a fluid
+  // in tension (the dry end) reads differently from one struck by a
+  // compressed fluid.
+  if (cell >= 0 && cell < static_cast<int>(s.cells.size()) && s.cells[cell].fluid_count > 0) {
+    const Cell& c = s.cells[cell];
+    o << "; cell " << cell << "'s fluid at mean rho/rho0 " << cell_density_ratio(s, c) << ", mean pressure "
+      << cell_mean_pressure(s, c) / 1e6 << " MPa";
+  }
   d.message = o.str();
   return d;
 }

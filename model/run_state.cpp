@@ -16,9 +16,7 @@ Diagnostic physical_limit(const State& s, int k, double x_to, const DryingContro
   d.check = "physical_limit";
   d.step = s.step, d.time = s.time, d.cell = k;
   d.value = cell_density_ratio(s, c);
-  double pressure = 0;
-  for (int q = 0; q < c.fluid_count; ++q) pressure += s.p.pressure[c.fluid_begin + q];
-  pressure /= std::max(1, c.fluid_count);
+  const double pressure = cell_mean_pressure(s, c);
   d.message = "physical_limit at step " + std::to_string(s.step) + ", t = " + std::to_string(s.time) + " s, cell " +
               std::to_string(k) + ": water removal waited " + std::to_string(c.wait) + " s at X/X0 = " +
               std::to_string(c.x_over_x0) + " (target " + std::to_string(x_to) + "), its fluid's mean rho/rho0 " +

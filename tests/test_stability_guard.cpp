@@ -91,6 +91,25 @@ TEST(StabilityGuard, CatchesRunawaySpeed) {
   const Diagnostic d = check_stability(s, StabilityLimits{});
   ASSERT_TRUE(d.unstable);
   EXPECT_EQ(d.check, "runaway_speed");
+  EXPECT_NE(d.message.find("particle " + std::to_string(i) + " (fluid)"), std::string::npos) << d.message;
+}
+
+// The message says what kind of particle fired and in what state its cell's
+// fluid was: a wall giving way at the dry end sits beside a fluid in tension.
+TEST(StabilityGuard, NamesTheParticleKindAndItsCellsFluid) {
+  State s = settled_cell();
+  const Cell& c = s.cells[0];
+  for (int i = c.fluid_begin; i < c.fluid_begin + c.fluid_count; ++i)
+    s.p.rho[i] = 0.96 * s.mat.rho0, s.p.pressure[i] = -4.0e6;
+  const int w = c.wall_begin + 2;
+  s.p.v(0, w) = 60.0;
+  const Diagnostic d = check_stability(s, StabilityLimits{});
+  ASSERT_TRUE(d.unstable);
+  EXPECT_EQ(d.check, "runaway_speed");
+  EXPECT_EQ(d.particle, w);
+  EXPECT_NE(d.message.find("particle " + std::to_string(w) + " (wall)"), std::string::npos) << d.message;
+  EXPECT_NE(d.message.find("cell 0's fluid at mean rho/rho0 0.96, mean pressure -4 MPa"), std::string::npos)
+      << d.message;
 }
 
 // A NaN injected mid-run stops the state at the next check with the step.
