@@ -68,5 +68,26 @@ TEST(AccuracyStudy, BadInputNamesKeyAndReason) {
   EXPECT_EQ(error_of("[study]\nname = \"t\"\n"), "scene: at least one [[scene]] is needed");
 }
 
+// Every variant case the study writes loads, with the root and runs folder
+// given as relative paths (make validate passes absolute ones): the K-scaled
+// material was once written as a relative path that the loader then read
+// from the case file's own folder ("material file 'R/cases/R/cases/..' not found").
+TEST(AccuracyStudy, VariantCasesLoadUnderARelativeRoot) {
+  const fs::path runs = test::fresh_temp_dir("drycell_accuracy_relative");
+  const auto spec = accuracy::load_study(write_study(std::string(kGood) + "K_factors = [0.5, 2.0]\n").string());
+  accuracy::StudyOptions opt;
+  opt.root = fs::relative(test::source_path("."), fs::current_path()).string();
+  opt.runs_dir = fs::relative(runs, fs::current_path()).string();
+  ASSERT_TRUE(fs::path(opt.root).is_relative());
+  const auto vs = accuracy::write_variant_cases(spec, opt);
+  int scaled = 0;
+  for (const auto& v : vs) {
+    const std::string path = opt.root + "/" + v.run.case_file;
+    EXPECT_NO_THROW(load_scene(path)) << path;
+    scaled += v.K_factor != 1.0 ? 1 : 0;
+  }
+  EXPECT_EQ(scaled, 2);
+}
+
 }  // namespace
 }  // namespace drycell

@@ -86,7 +86,7 @@ StudySpec load_study(const std::string& path) {
   return s;
 }
 
-std::vector<Variant> run_study(const StudySpec& spec, const StudyOptions& opt) {
+std::vector<Variant> write_variant_cases(const StudySpec& spec, const StudyOptions& opt) {
   std::vector<Variant> vs;
   const fs::path cases_dir = fs::path(opt.runs_dir) / "cases";
   fs::create_directories(cases_dir);
@@ -110,7 +110,10 @@ std::vector<Variant> run_study(const StudySpec& spec, const StudyOptions& opt) {
         if (!std::regex_search(mat_text, m, K)) throw CaseError{base.material_file, "K", "no K = { value = ... } line"};
         std::string txt = mat_text;
         txt.replace(m.position(2), m.length(2), num(std::stod(m.str(2)) * kf));
-        mat_path = (cases_dir / (base.material.name + "_K" + tag(kf) + ".toml")).string();
+        // Absolute, as the unscaled one: a case's material path is read from
+        // the case file's own folder, so a relative one (a relative --root)
+        // would be taken twice.
+        mat_path = fs::absolute(cases_dir / (base.material.name + "_K" + tag(kf) + ".toml")).string();
         atomic_write(mat_path, txt);
       }
       std::string txt = base_text;
@@ -134,6 +137,11 @@ std::vector<Variant> run_study(const StudySpec& spec, const StudyOptions& opt) {
     for (const auto& m : e.settles)
       for (int r : e.resolutions) add("settle_" + m, r, e.dt_factor, 1.0, m);
   }
+  return vs;
+}
+
+std::vector<Variant> run_study(const StudySpec& spec, const StudyOptions& opt) {
+  std::vector<Variant> vs = write_variant_cases(spec, opt);
   std::vector<validation::CaseRun> runs;
   for (const auto& v : vs) runs.push_back(v.run);
   validation::RunnerOptions ro;

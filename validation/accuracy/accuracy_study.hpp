@@ -50,6 +50,8 @@ struct StudyOptions {
   int jobs = 1;
 };
 
+// Writes the variant case files (RUNS/cases) and returns the variants, nothing run.
+std::vector<Variant> write_variant_cases(const StudySpec& spec, const StudyOptions& opt);
 // Writes the variant case files, runs what is out of date, reads the results.
 std::vector<Variant> run_study(const StudySpec& spec, const StudyOptions& opt);
 // Writes OUT/accuracy_cost.csv (one row per run), accuracy_errors.csv (every
