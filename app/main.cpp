@@ -1,8 +1,8 @@
 // drycell: run a case file, check it, or list the effects a scene can compose.
 //   drycell run CASE.toml [--out DIR] [--threads N] [--quiet] [--resume] [--lowest-state X] [--allow-large]
 //   drycell check CASE.toml [--allow-large]
-//   drycell probe CASE.toml --from OUT [--steps N] [--every M] [--csv FILE] [--threads N]
-//   drycell effects
+//   drycell probe CASE.toml --from OUT [--steps N] [--every M] [--csv FILE] [--threads N] [--allow-large]
+//   drycell effects [--markdown]
 // Exit codes: 0 success, 1 a state did not reach equilibrium or went unstable,
 // 2 bad input (the message names file, key and reason).
 #include <CLI/CLI.hpp>

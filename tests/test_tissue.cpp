@@ -9,6 +9,7 @@
 #include "helpers.hpp"
 #include "driver/run.hpp"
 #include "model/monitors.hpp"
+#include "model/neighbours.hpp"
 
 using namespace drycell;
 using namespace drycell::test;
@@ -155,4 +156,42 @@ TEST(TissueRun, DriedDenseTissueCellsNeverInterpenetrate) {
         for (const auto& q : walls[a]) inside += point_in_polygon(q, walls[b]) ? 1 : 0;
   EXPECT_EQ(inside, 0);
   fs::remove_all(dir);
+}
+
+// D18: the LJ gaps are fixed at set-up (r0 = x0 wall-fluid and wall-wall,
+// T_p cell-cell), and wall-wall repulsion skips a wall particle's two ring
+// neighbours (the wall spring bonds them) though they lie within its range.
+TEST(LjGaps, FixedAtSetUpAndWallWallSkipsBondedNeighbours) {
+  const State s = make_state(apple(), 6, {2});
+  EXPECT_DOUBLE_EQ(s.c.r0_wf, s.c.x0);
+  EXPECT_DOUBLE_EQ(s.c.r0_ww, s.c.x0);
+  EXPECT_DOUBLE_EQ(s.c.r0_cc, s.mat.Tp);
+  NeighbourRequest req;
+  req.want(Family::WallWall, s.c.r0_ww);
+  req.want(Family::CellCell, s.c.r0_cc);
+  Neighbours nb;
+  nb.configure(req, 0.5 * s.c.x0);
+  nb.build(s);
+  int bonded_in_range = 0, cross_cell = 0;
+  for (const Cell& c : s.cells)
+    for (int e = 0; e < c.wall_count; ++e) {
+      const int k = c.wall(e);
+      const std::set<int> partners(nb.begin(Family::WallWall, k), nb.end(Family::WallWall, k));
+      for (int l : partners) {
+        ASSERT_EQ(s.p.cell[l], s.p.cell[k]);
+        const int d = std::abs(l - k);
+        EXPECT_GE(std::min(d, c.wall_count - d), 2) << "wall " << k << " lists its ring neighbour " << l;
+      }
+      for (int bonded : {c.wall(e - 1), c.wall(e + 1)})
+        if ((s.p.x.col(bonded) - s.p.x.col(k)).norm() <= s.c.r0_ww + 0.5 * s.c.x0) {  // the list's reach
+          ++bonded_in_range;
+          EXPECT_EQ(partners.count(bonded), 0u) << "wall " << k << " repels its bonded neighbour " << bonded;
+        }
+      for (const int* m = nb.begin(Family::CellCell, k); m != nb.end(Family::CellCell, k); ++m) {
+        ASSERT_NE(s.p.cell[*m], s.p.cell[k]);
+        ++cross_cell;
+      }
+    }
+  EXPECT_GT(bonded_in_range, 0) << "no bonded neighbour within r0_ww: the exclusion is untested";
+  EXPECT_GT(cross_cell, 0) << "the two cells' facing walls found no cell-cell partner";
 }

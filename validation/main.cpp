@@ -1,7 +1,7 @@
 // drycell-validate: run a validation profile (quick by default), judge the
 // results against the literature and the paper's claims, write the report.
 //   drycell-validate --profile quick --build build
-// Exit: 0 every required check passed; 1 a required check failed;
+// Exit: 0 every required check passed; 1 a required check failed or the figures failed;
 // 2 bad input (profile, case or reference file).
 #include <CLI/CLI.hpp>
 #include <chrono>

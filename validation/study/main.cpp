@@ -2,7 +2,7 @@
 //   drycell-study studies/smoke.toml                     # local engine: the parallel runner
 //   drycell-study studies/smoke.toml --engine slurm      # job arrays through sbatch, waits for them
 //   drycell-study studies/porosity.toml --plan-only      # the runs and their cost, nothing run
-// Exit: 0 every run has results; 1 a run failed (the report covers the others);
+// Exit: 0 every run has results; 1 a run failed (the report covers the others) or the figures failed;
 // 2 bad input (study, case or material file) or the engine failed.
 #include <CLI/CLI.hpp>
 #include <chrono>
