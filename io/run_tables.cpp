@@ -142,6 +142,9 @@ const std::vector<CellColumn>& cell_columns() {
       {C::h_over_spacing, "h_over_spacing", "1", [](const CR& r) -> CsvValue { return order(r).h_over_spacing; }, false, true},
       // The pressure osmosis holds at -Pi (D25: the bulk fluid's), since 2026-12-22.
       {C::turgor_pressure, "turgor_pressure_Pa", "Pa", [](const CR& r) -> CsvValue { return r.m.cells[r.k].turgor_pressure; }, false, true},
+      // The spread of e_i over the interior particles, since 2026-12-23: the
+      // consistency check's sampling error of the mean is sd / sqrt(n_interior).
+      {C::consistency_interior_sd, "consistency_interior_sd", "1", [](const CR& r) -> CsvValue { return cons(r).sd_interior; }, false, true},
   }, static_cast<size_t>(C::count_), "cells.csv");
   return t;
 }

@@ -61,7 +61,8 @@ enum class CellCol {
   cell, slot, on_boundary, A, P, D, R, major, minor, EL, C, A_norm, P_norm, D_norm, R_norm, EL_norm, C_norm,
   pressure, fluid_mass, x_measured, Z, consistency_interior_mean, consistency_interior_min,
   consistency_interior_max, consistency_all_mean, consistency_all_min, consistency_all_max, n_interior,
-  fluid_fill, nearest_neighbour_ratio, fluid_mass_spread, h_over_spacing, turgor_pressure, count_
+  fluid_fill, nearest_neighbour_ratio, fluid_mass_spread, h_over_spacing, turgor_pressure,
+  consistency_interior_sd, count_
 };
 using CellColumn = CsvColumn<CellRowData, CellCol>;
 const std::vector<CellColumn>& cell_columns();

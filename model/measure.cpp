@@ -88,7 +88,7 @@ Consistency consistency_error(const State& s, const Neighbours& nb, int cell) {
   Consistency out;
   out.min_all = out.min_interior = std::numeric_limits<double>::infinity();
   out.max_all = out.max_interior = -std::numeric_limits<double>::infinity();
-  double sum_all = 0, sum_in = 0;
+  double sum_all = 0, sum_in = 0, sum_in2 = 0;
   for (int i = c.fluid_begin; i < c.fluid_begin + c.fluid_count; ++i) {
     double S = s.p.mass[i] / s.p.rho2d[i] * kernel::W(0.0, s.h, s.c.kernel);
     for (const int* q = nb.begin(Family::FluidFluid, i); q != nb.end(Family::FluidFluid, i); ++q)
@@ -99,6 +99,7 @@ Consistency consistency_error(const State& s, const Neighbours& nb, int cell) {
     out.max_all = std::max(out.max_all, e);
     if (distance_to_polygon(s.p.x.col(i), poly) > 2.0 * s.h) {
       sum_in += e;
+      sum_in2 += e * e;
       ++out.n_interior;
       out.min_interior = std::min(out.min_interior, e);
       out.max_interior = std::max(out.max_interior, e);
@@ -107,6 +108,9 @@ Consistency consistency_error(const State& s, const Neighbours& nb, int cell) {
   out.mean_all = sum_all / c.fluid_count;
   out.mean_interior = out.n_interior ? sum_in / out.n_interior : std::nan("");
   if (!out.n_interior) out.min_interior = out.max_interior = std::nan("");
+  const int n = out.n_interior;
+  out.sd_interior = n >= 2 ? std::sqrt(std::max(0.0, (sum_in2 - n * out.mean_interior * out.mean_interior) / (n - 1)))
+                           : std::nan("");
   return out;
 }
 

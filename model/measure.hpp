@@ -29,6 +29,9 @@ struct Consistency {
   // e_i = sum_j (m_j / rho*_j) W_ij - 1 over the fluid of the cell, self included;
   // "interior" keeps particles whose whole support (2h) lies inside the wall.
   double mean_all = 0, mean_interior = 0, min_all = 0, max_all = 0, min_interior = 0, max_interior = 0;
+  // Sample standard deviation of e_i over the interior particles (NaN below
+  // two): with n_interior it says how well the mean is determined.
+  double sd_interior = 0;
   int n_interior = 0;
 };
 

@@ -132,6 +132,42 @@ TEST(Checks, ConsistencyNotMeasurableIsInconclusiveNotPass) {
   EXPECT_EQ(find(cs, "consistency", "apple_porous05_quick")->verdict, "FAIL");
 }
 
+// A cell's error is the mean over its interior particles, and a dried cell
+// at quick resolution has a handful: the check judges the mean with its
+// sampling error. Within 2 standard errors of the 3 % bound it is undecided
+// (INCONCLUSIVE), not PASS or FAIL; beyond them it passes or fails; a cell
+// with one interior particle takes the state's pooled spread.
+TEST(Checks, ConsistencyJudgedWithItsSamplingError) {
+  const Reference ref = load_reference(source_path("reference_data"));
+  auto verdict = [&](std::vector<double> e, std::vector<double> se, std::vector<int> n) {
+    auto runs = healthy();
+    for (auto& st : runs[1].states) st.cell_consistency_se = {0.001, 0.001}, st.cell_n_interior = {20, 20};
+    StateRow& s = runs[1].states[1];
+    s.cell_consistency = e, s.cell_consistency_se = se, s.cell_n_interior = n;
+    const CheckResult* c = find(run_checks(runs, ref, CheckConfig{}), "consistency", "apple_porous05_quick");
+    EXPECT_NE(c, nullptr);
+    return c ? c->verdict + " | " + c->measured : std::string();
+  };
+  EXPECT_EQ(verdict({0.001, 0.025}, {0.001, 0.001}, {20, 20}).substr(0, 4), "PASS");
+  const std::string undecided = verdict({0.001, 0.025}, {0.001, 0.004}, {20, 20});
+  EXPECT_EQ(undecided.substr(0, 12), "INCONCLUSIVE") << undecided;
+  EXPECT_NE(undecided.find("1 cell-state(s) within 2 standard errors of the bound"), std::string::npos) << undecided;
+  // 3.4 % fails on the mean alone, but 2 standard errors reach back inside.
+  EXPECT_EQ(verdict({0.001, -0.034}, {0.001, 0.004}, {20, 20}).substr(0, 12), "INCONCLUSIVE");
+  const std::string beyond = verdict({0.001, -0.045}, {0.001, 0.004}, {20, 20});
+  EXPECT_EQ(beyond.substr(0, 4), "FAIL") << beyond;
+  EXPECT_NE(beyond.find("-0.045"), std::string::npos) << beyond;
+  // One interior particle: the spread of the other cells' particles (sd 0.0045
+  // here: se 0.001 over 20) is its sampling error.
+  EXPECT_EQ(verdict({0.001, 0.02}, {0.001, NAN}, {20, 1}).substr(0, 4), "PASS");
+  EXPECT_EQ(verdict({0.001, 0.028}, {0.001, NAN}, {20, 1}).substr(0, 12), "INCONCLUSIVE");
+  EXPECT_EQ(verdict({0.001, 0.16}, {0.001, NAN}, {20, 1}).substr(0, 4), "FAIL");
+  // No cell with two interior particles: nothing to judge a single one by.
+  const std::string alone = verdict({0.001, 0.001}, {NAN, NAN}, {1, 1});
+  EXPECT_EQ(alone.substr(0, 12), "INCONCLUSIVE") << alone;
+  EXPECT_NE(alone.find("2 cell-state(s) with one interior particle"), std::string::npos) << alone;
+}
+
 // A state stopped at the physical limit (D32) is not a result: its fluid,
 // however disordered, is named and not judged; the states before it are.
 TEST(Checks, PhysicalLimitStateIsNotJudgedForConsistency) {

@@ -216,5 +216,29 @@ TEST(KernelChoice, TheConsistencyMeasureAndThePairTableUseTheRunsKernel) {
   EXPECT_NE(gq, gw);
 }
 
+// The spread the consistency check judges a cell mean with (its sampling
+// error sd / sqrt(n)): the sample standard deviation of e_i over the
+// interior particles. It lies between the bounds the range sets, and scaling
+// every fluid mass by 1.1 (e_i + 1 scales by 1.1) scales it by 1.1.
+TEST(ConsistencySpread, IsTheSampleDeviationOfTheInteriorParticles) {
+  State s = test::make_state(test::apple(), 8, {1});
+  for (int i = 0; i < s.p.size(); ++i)  // an irregular fluid: a spread to measure
+    if (s.p.is_fluid(i)) s.p.x(0, i) += 0.05 * s.h * std::sin(1.7 * i);
+  Simulation sim(std::move(s), {"continuity", "smoothing_length"});
+  sim.compute_rates(1e-9);
+  const Consistency c = consistency_error(sim.state(), sim.neighbours(), 0);
+  ASSERT_GE(c.n_interior, 3);
+  const double range = c.max_interior - c.min_interior, n = c.n_interior;
+  EXPECT_GT(range, 1e-4);
+  EXPECT_GE(c.sd_interior, range / std::sqrt(2 * (n - 1)) * (1 - 1e-9));
+  EXPECT_LE(c.sd_interior, range * std::sqrt(n / (4 * (n - 1))) * (1 + 1e-9));
+  State scaled = sim.state();
+  for (int i = 0; i < scaled.p.size(); ++i)
+    if (scaled.p.is_fluid(i)) scaled.p.mass[i] *= 1.1;
+  const Consistency d = consistency_error(scaled, sim.neighbours(), 0);
+  EXPECT_NEAR(d.sd_interior, 1.1 * c.sd_interior, 1e-9 * c.sd_interior + 1e-12);
+  EXPECT_NEAR(d.mean_interior + 1, 1.1 * (c.mean_interior + 1), 1e-9);
+}
+
 }  // namespace
 }  // namespace drycell

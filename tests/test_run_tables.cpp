@@ -46,7 +46,7 @@ TEST(RunTables, HeadersAreThoseOfExistingRunFolders) {
             "EL_over_EL0,C_over_C0,pressure_Pa,fluid_mass_kg,x_over_x0_measured,Z_m,consistency_interior_mean,"
             "consistency_interior_min,consistency_interior_max,consistency_all_mean,consistency_all_min,"
             "consistency_all_max,n_interior,fluid_fill,nearest_neighbour_ratio,fluid_mass_spread,h_over_spacing,"
-            "turgor_pressure_Pa\n");
+            "turgor_pressure_Pa,consistency_interior_sd\n");
   // An unstable state's row has every measured column NaN: the 22 between
   // the nominal X/X0 and the run columns.
   int measured = 0;

@@ -32,8 +32,9 @@ const StateRow* CaseRun::at(double x) const {
 namespace {
 
 // cells.csv through its column table (io/run_tables.hpp). The fluid-order
-// columns exist in run folders made since 2026-12-16; an older folder simply
-// has none (the check then says NOT APPLICABLE).
+// columns exist in run folders made since 2026-12-16, the consistency spread
+// since 2026-12-23; an older folder simply has none (the fluid-order check then
+// says NOT APPLICABLE, the consistency check judges the cell means alone).
 void read_cells(const std::string& path, StateRow& row) {
   if (!std::filesystem::exists(path)) return;  // unstable states write no cells.csv
   using C = CellCol;
@@ -48,6 +49,11 @@ void read_cells(const std::string& path, StateRow& row) {
     row.mean_D_um += t.number(k, C::D) * 1e6;
     row.mean_R += t.number(k, C::R), row.mean_EL += t.number(k, C::EL), row.mean_C += t.number(k, C::C);
     if (t.has(C::nearest_neighbour_ratio)) row.cell_nearest_ratio.push_back(t.number(k, C::nearest_neighbour_ratio));
+    if (t.has(C::consistency_interior_sd)) {
+      const double n_in = t.number(k, C::n_interior);
+      row.cell_n_interior.push_back(static_cast<int>(n_in));
+      row.cell_consistency_se.push_back(t.number(k, C::consistency_interior_sd) / std::sqrt(n_in));
+    }
   }
   if (n) {
     row.mean_A_um2 /= n, row.mean_P_um /= n, row.mean_D_um /= n;

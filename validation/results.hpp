@@ -19,6 +19,11 @@ struct StateRow {
   std::string stop_reason, diagnostic;
   long particles = 0, cells = 0;
   std::vector<double> cell_consistency;  // per cell: interior mean (NaN if no interior particle)
+  // Per cell: the standard error of that mean, sd(e_i) / sqrt(n_interior)
+  // (NaN below two interior particles). Empty for run folders made before
+  // 2026-12-23, which record no spread: the check then judges the mean alone.
+  std::vector<double> cell_consistency_se;
+  std::vector<int> cell_n_interior;  // per cell, where cell_consistency_se is recorded
   double mean_A_um2 = 0, mean_P_um = 0, mean_D_um = 0, mean_R = 0, mean_EL = 0, mean_C = 0;  // absolute, over cells
   // Per cell (cells.csv) and per pore (summary.json, against the fresh state):
   // the scatter behind a tissue mean, which sets a claim's noise margin.

@@ -8,11 +8,36 @@
 namespace drycell::validation::units {
 using measures::fmt;
 
+namespace {
+// A state's pooled spread of e_i over its interior particles (cells with two
+// or more): the sampling error a cell with a single interior particle has.
+double pooled_sd(const StateRow& s) {
+  double ss = 0;
+  long dof = 0;
+  for (size_t k = 0; k < s.cell_consistency_se.size() && k < s.cell_n_interior.size(); ++k) {
+    const int n = s.cell_n_interior[k];
+    if (n < 2 || !std::isfinite(s.cell_consistency_se[k])) continue;
+    const double sd = s.cell_consistency_se[k] * std::sqrt(n);
+    ss += sd * sd * (n - 1), dof += n - 1;
+  }
+  return dof > 0 ? std::sqrt(ss / dof) : NAN;
+}
+}  // namespace
+
+// A cell's error is the mean of e_i over its interior particles; at quick
+// resolution a dried cell has a handful of them (the paper's +-3 % was stated
+// at 656 fluid particles a cell), so each cell mean carries its sampling error
+// se = sd(e_i)/sqrt(n). A cell fails when even |e| - 2 se exceeds the bound,
+// passes when |e| + 2 se stays within it, and is undecided otherwise: a claim
+// decided within the run's own noise is INCONCLUSIVE. Run folders that record
+// no spread (before 2026-12-23) are judged on the means alone, as before.
 void consistency(const CheckInput& in, const Item& it, Recorder& rec) {
   const CaseRun& c = *it.run;
-  double worst = 0;
-  std::string where = "-", unmeasured;
-  int n = 0;
+  const double tol = in.cfg.consistency_tol;
+  double worst = 0, worst_se = NAN, fail_excess = -INFINITY, fail_value = 0, fail_se = NAN;
+  std::string where = "-", fail_where, unmeasured;
+  int n = 0, undecided = 0, unjudged = 0;
+  bool sampled = false;
   std::string limit;
   for (const auto& s : c.states) {
     // A state stopped at the physical limit (D32) never reached its
@@ -22,17 +47,31 @@ void consistency(const CheckInput& in, const Item& it, Recorder& rec) {
       limit = "; X/X0=" + fmt(s.x_nominal) + " stopped at the physical limit, not judged";
       continue;
     }
+    const bool has_se = s.cell_consistency_se.size() == s.cell_consistency.size();
+    sampled = sampled || has_se;
+    const double pooled = has_se ? pooled_sd(s) : NAN;
     int missing = 0;
     for (size_t k = 0; k < s.cell_consistency.size(); ++k) {
-      if (!std::isfinite(s.cell_consistency[k])) {
+      const double e = s.cell_consistency[k];
+      if (!std::isfinite(e)) {
         ++missing;
         continue;
       }
       ++n;
-      if (std::abs(s.cell_consistency[k]) > std::abs(worst)) {
-        worst = s.cell_consistency[k];
-        where = "X/X0=" + fmt(s.x_nominal) + " cell " + std::to_string(k);
+      const std::string here = "X/X0=" + fmt(s.x_nominal) + " cell " + std::to_string(k);
+      double se = 0;
+      if (has_se) {
+        se = s.cell_consistency_se[k];
+        if (!std::isfinite(se)) se = pooled;  // a single interior particle
       }
+      if (std::abs(e) > std::abs(worst)) worst = e, worst_se = se, where = here;
+      if (!std::isfinite(se)) {
+        ++unjudged;  // no spread to judge a single particle by
+        continue;
+      }
+      const double excess = std::abs(e) - 2 * se - tol;
+      if (excess > 0 && excess > fail_excess) fail_excess = excess, fail_value = e, fail_se = se, fail_where = here;
+      if (excess <= 0 && std::abs(e) + 2 * se > tol) ++undecided;
     }
     // A dried cell with too little fluid has no particle whose kernel support
     // lies inside its wall: the stated measure says nothing there, so the
@@ -42,17 +81,26 @@ void consistency(const CheckInput& in, const Item& it, Recorder& rec) {
                     std::to_string(s.cell_consistency.size()) + " cells without a full-support particle (all-particle " +
                     fmt(s.consistency_all) + ")";
   }
-  const bool within = std::abs(worst) <= in.cfg.consistency_tol;
+  const bool failed = std::isfinite(fail_excess);
   const Verdict v = n == 0 && unmeasured.empty() ? Verdict::NotApplicable
-                    : !within                    ? Verdict::Fail
-                    : !unmeasured.empty()        ? Verdict::Inconclusive
+                    : failed                     ? Verdict::Fail
+                    : undecided + unjudged > 0 || !unmeasured.empty() ? Verdict::Inconclusive
                                                  : Verdict::Pass;
-  rec.add("consistency", "SPH zeroth-order consistency error per cell and state", c.name, v,
-          (n > 0 ? "worst " + fmt(worst) + " (" + where + ")" : std::string("no cell measurable")) + unmeasured + limit,
-          "0",
-          "+-" + fmt(in.cfg.consistency_tol),
-          "paper keeps it within +-3 %; measure: mean over fluid particles with full kernel support of sum V W - 1",
-          worst);
+  auto with_se = [](double e, double se) {
+    return fmt(e) + (std::isfinite(se) && se > 0 ? " +- " + fmt(se) + " (1 standard error)" : std::string());
+  };
+  std::string measured = n > 0 ? "worst " + with_se(worst, worst_se) + " (" + where + ")" : "no cell measurable";
+  if (failed && sampled)
+    measured = "beyond the bound by 2 standard errors: " + with_se(fail_value, fail_se) + " (" + fail_where + "); " + measured;
+  if (undecided > 0)
+    measured += "; " + std::to_string(undecided) + " cell-state(s) within 2 standard errors of the bound";
+  if (unjudged > 0)
+    measured += "; " + std::to_string(unjudged) + " cell-state(s) with one interior particle and no spread to judge it by";
+  rec.add("consistency", "SPH zeroth-order consistency error per cell and state", c.name, v, measured + unmeasured + limit,
+          "0", "+-" + fmt(tol),
+          std::string("paper keeps it within +-3 %; measure: mean over fluid particles with full kernel support of sum V W - 1") +
+              (sampled ? "; each cell mean judged with its sampling error (2 standard errors)" : ""),
+          failed ? fail_value : worst);
 }
 
 // The consistency sum can look right while the fluid is in pairs (a
