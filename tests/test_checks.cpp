@@ -144,7 +144,8 @@ TEST(Checks, ConsistencyJudgedWithItsSamplingError) {
     for (auto& st : runs[1].states) st.cell_consistency_se = {0.001, 0.001}, st.cell_n_interior = {20, 20};
     StateRow& s = runs[1].states[1];
     s.cell_consistency = e, s.cell_consistency_se = se, s.cell_n_interior = n;
-    const CheckResult* c = find(run_checks(runs, ref, CheckConfig{}), "consistency", "apple_porous05_quick");
+    const auto cs = run_checks(runs, ref, CheckConfig{});  // kept: find() points into it
+    const CheckResult* c = find(cs, "consistency", "apple_porous05_quick");
     EXPECT_NE(c, nullptr);
     return c ? c->verdict + " | " + c->measured : std::string();
   };
