@@ -248,6 +248,16 @@ ramp_time = 2e-5
 ramp = "adaptive"
 on_failure = "stop"
 """
+# The tissues name the physical limit at a higher density than the cells
+# (D32; the loader's 0.95 is the cells'): with 0.95 the quick grape dense and
+# 20 % porous tissues ran away on the way to 0.05, a wall snapping while its
+# cell's fluid was at mean rho/rho0 0.9635 / 0.9649 (-4.4 / -4.2 MPa), above
+# the floor; with 0.97 both stop at the physical limit, and no state above
+# 0.3 changes (docs/stability.md).
+DRYING_PRESCRIBED_TISSUE = DRYING_PRESCRIBED.replace(
+    'ramp = "adaptive"\n',
+    'ramp = "adaptive"\n# A cell\'s water waits below 0.97 rho0 (about -3.6 MPa): see tools/make_cases.py.\n'
+    'ramp_density_floor = 0.97\n')
 
 
 def drying_one_state(x):
@@ -320,7 +330,7 @@ material = "../materials/{mat}.toml"
 {tissue_geometry(r['per_side'], 7, PORES[variant])}
 [drying]
 states = {sweep}
-{DRYING_PRESCRIBED}
+{DRYING_PRESCRIBED_TISSUE}
 {run_block(r, RELAXATION_TIME, 50000)}
 {effects_block(tissue_effects)}{DRIED_LISTS}""")
         r = dict(TISSUE_RES["quick"], max_steps=2000000)
