@@ -258,6 +258,7 @@ DRYING_PRESCRIBED_TISSUE = DRYING_PRESCRIBED.replace(
     'ramp = "adaptive"\n',
     'ramp = "adaptive"\n# A cell\'s water waits below 0.97 rho0 (about -3.6 MPa): see tools/make_cases.py.\n'
     'ramp_density_floor = 0.97\n')
+assert DRYING_PRESCRIBED_TISSUE != DRYING_PRESCRIBED, "the tissue floor's anchor line moved"
 
 
 def drying_one_state(x):
