@@ -3,6 +3,9 @@
 // states with the same preparation run_scene does, deterministic perturbations
 // and force sums.
 #include <Eigen/Core>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -50,9 +53,19 @@ inline State make_state(const Material& m, int per_side, std::vector<int> rows =
   return s;
 }
 
-// An empty folder under the system temp dir (what was there is removed).
+// A path under the system temp dir that is this process's and this test's
+// own: ctest -j runs tests side by side, and make test beside make sanitize.
+inline std::filesystem::path temp_path(const std::string& name) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string test = info ? std::string(info->test_suite_name()) + "." + info->name() : "none";
+  const std::filesystem::path n(name);  // the suffix goes before an extension: a .toml stays one
+  return std::filesystem::temp_directory_path() /
+         (n.stem().string() + "_" + std::to_string(getpid()) + "_" + test + n.extension().string());
+}
+
+// An empty folder of temp_path(name) (what was there is removed).
 inline std::filesystem::path fresh_temp_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / name;
+  const auto dir = temp_path(name);
   std::filesystem::remove_all(dir);
   return dir;
 }

@@ -13,7 +13,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path write_study(const std::string& text) {
-  const fs::path p = fs::temp_directory_path() / "drycell_study_test.toml";
+  const fs::path p = drycell::test::temp_path("drycell_study_test.toml");
   std::ofstream(p) << text;
   return p;
 }

@@ -137,7 +137,7 @@ TEST(ReportData, EmptyBlockIsOneNaNRow) {
 // cell or a smaller tissue; a sweep still running is marked unfinished.
 TEST(ReportData, StabilityMapChoosesOtherProfilesByCaseMetadata) {
   namespace fs = std::filesystem;
-  const fs::path root = fs::temp_directory_path() / "drycell_stability_map";
+  const fs::path root = drycell::test::temp_path("drycell_stability_map");
   fs::remove_all(root);
   drycell::State s = drycell::test::make_state(drycell::test::apple(), 6, {2, 1});
   auto folder = [&](const std::string& name, const std::string& case_file, bool running) {

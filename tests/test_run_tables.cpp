@@ -68,7 +68,7 @@ TEST(RunTables, ReaderReadsWhatTheWriterWrote) {
   o << std::setprecision(9) << csv_header(sweep_columns());
   write_csv_row(o, sweep_columns(), SweepRowData{ok, s, {}});
   write_csv_row(o, sweep_columns(), SweepRowData{bad, s, {}}, true);
-  const auto path = std::filesystem::temp_directory_path() / "drycell_run_tables.csv";
+  const auto path = drycell::test::temp_path("drycell_run_tables.csv");
   std::ofstream(path) << o.str();
   const CsvTable t(path.string(), sweep_columns());
   ASSERT_EQ(t.rows(), 2u);
@@ -84,7 +84,7 @@ TEST(RunTables, ReaderReadsWhatTheWriterWrote) {
 }
 
 TEST(RunTables, ReaderNamesAMissingColumn) {
-  const auto path = std::filesystem::temp_directory_path() / "drycell_run_tables_short.csv";
+  const auto path = drycell::test::temp_path("drycell_run_tables_short.csv");
   std::ofstream(path) << "x_over_x0_nominal,A_over_A0\n1,1\n";
   try {
     const CsvTable t(path.string(), sweep_columns());

@@ -110,7 +110,7 @@ TEST(StudyTextEdit, KeysAndMaterialValues) {
 
 TEST(StudyPlan, SmokeStudyExpandsDeterministically) {
   const StudySpec spec = load_study_file(test::source_path("studies/smoke.toml"));
-  const fs::path dir = fs::temp_directory_path() / "drycell_study_plan_test";
+  const fs::path dir = drycell::test::temp_path("drycell_study_plan_test");
   fs::remove_all(dir);
   const Plan a = make_plan(spec, DRYCELL_SOURCE_DIR, (dir / "a").string());
   write_plan_files(a);
@@ -142,7 +142,7 @@ TEST(StudyPlan, SmokeStudyExpandsDeterministically) {
 
 TEST(StudyPlan, PorosityStudyLayoutsPerLevel) {
   const StudySpec spec = load_study_file(test::source_path("studies/porosity.toml"));
-  const fs::path dir = fs::temp_directory_path() / "drycell_study_porosity_plan_test";
+  const fs::path dir = drycell::test::temp_path("drycell_study_porosity_plan_test");
   fs::remove_all(dir);
   const Plan p = make_plan(spec, DRYCELL_SOURCE_DIR, dir.string());
   std::map<std::pair<std::string, std::string>, int> per;
@@ -161,7 +161,7 @@ TEST(StudyPlan, PorosityStudyLayoutsPerLevel) {
 // keeps the base material. Single-cell bases, no porosity levels.
 TEST(StudyPlan, CaseKeyAxisEditsTheCaseFile) {
   const StudySpec spec = load_study_file(test::source_path("studies/calibration_cells.toml"));
-  const fs::path dir = fs::temp_directory_path() / "drycell_study_calibration_plan_test";
+  const fs::path dir = drycell::test::temp_path("drycell_study_calibration_plan_test");
   fs::remove_all(dir);
   const Plan p = make_plan(spec, DRYCELL_SOURCE_DIR, dir.string());
   int gap_runs = 0;
@@ -185,11 +185,11 @@ TEST(StudyPlan, CaseKeyAxisEditsTheCaseFile) {
 }
 
 std::string study_error(const std::string& body) {
-  const fs::path p = fs::temp_directory_path() / "drycell_bad_study.toml";
+  const fs::path p = drycell::test::temp_path("drycell_bad_study.toml");
   std::ofstream(p) << "[study]\nname = \"t\"\nbase = [\"cases/turgor/tissue/apple_mini_turgor_quick.toml\"]\nseed = 1\n" << body;
   try {
     const StudySpec s = load_study_file(p.string());
-    make_plan(s, DRYCELL_SOURCE_DIR, (fs::temp_directory_path() / "drycell_bad_study").string());
+    make_plan(s, DRYCELL_SOURCE_DIR, (drycell::test::temp_path("drycell_bad_study")).string());
   } catch (const CaseError& e) {
     return e.key + ": " + e.reason;
   }
