@@ -10,6 +10,7 @@
 #include <map>
 
 #include "helpers.hpp"
+#include "synthetic_runs.hpp"
 #include "validation/checks.hpp"
 #include "validation/reference.hpp"
 
@@ -18,39 +19,14 @@ using drycell::test::source_path;
 
 namespace {
 
-StateRow row(double x, double A, bool eq = true) {
-  StateRow r;
-  r.x_nominal = x;
-  r.x_measured = x;
-  r.A = A, r.D = std::sqrt(A), r.P = std::sqrt(A), r.R = 1 - 0.1 * (1 - x), r.EL = 1 + 0.1 * (1 - x), r.C = 1 - 0.05 * (1 - x);
-  r.iA = r.A, r.iD = r.D, r.iP = r.P, r.iR = r.R, r.iEL = r.EL, r.iC = r.C;
-  r.porosity_norm = 1 - 0.2 * (1 - x);
-  r.pore_A_norm = A;
-  r.equilibrium = eq;
-  r.stop_reason = eq ? "equilibrium" : "max_time";
-  r.cell_consistency = {0.001, -0.002};
-  return r;
-}
-
+StateRow row(double x, double A, bool eq = true) { return drycell::test::synthetic_row(x, A, eq); }
 CaseRun tissue(const std::string& mat, const std::string& variant, double shrink) {
-  CaseRun c;
-  c.name = mat + "_" + variant + "_quick";
-  c.material = mat, c.scene = "tissue", c.variant = variant, c.resolution = "quick";
-  c.expected_states = 3;
-  for (double x : {1.0, 0.6, 0.3}) c.states.push_back(row(x, 1 - shrink * (1 - x)));
-  return c;
+  return drycell::test::synthetic_tissue(mat, variant, shrink);
 }
-
 const CheckResult* find(const std::vector<CheckResult>& cs, const std::string& group, const std::string& subject) {
-  for (const auto& c : cs)
-    if (c.group == group && c.subject.find(subject) != std::string::npos) return &c;
-  return nullptr;
+  return drycell::test::find_check(cs, group, subject);
 }
-
-std::vector<CaseRun> healthy() {
-  return {tissue("apple", "dense", 0.5), tissue("apple", "porous05", 0.45), tissue("apple", "porous20", 0.40),
-          tissue("grape", "dense", 0.7), tissue("grape", "porous05", 0.65), tissue("grape", "porous20", 0.6)};
-}
+std::vector<CaseRun> healthy() { return drycell::test::synthetic_healthy(); }
 
 }  // namespace
 
@@ -59,11 +35,14 @@ TEST(Checks, HealthyResultsPassTheRequiredGroups) {
   CheckConfig cfg;
   cfg.required = {"equilibrium", "consistency"};
   const auto cs = run_checks(healthy(), ref, cfg);
+  int required = 0;
   for (const auto& c : cs) {
     if (c.required) {
+      ++required;
       EXPECT_EQ(c.verdict, "PASS") << c.id << " " << c.measured;
     }
   }
+  EXPECT_EQ(required, 12);  // the two required groups of the six tissues: the loop judged them all
   // Claim 1 holds by construction of the synthetic data.
   const CheckResult* c1 = find(cs, "claim", "apple tissues");
   ASSERT_NE(c1, nullptr);
@@ -241,7 +220,7 @@ TEST(Checks, ReversedTrendFails) {
 
 TEST(Checks, DigitisedCurveIsUsedAndJudged) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / "drycell_ref_test";
+  const fs::path dir = drycell::test::temp_path("drycell_ref_test");
   fs::remove_all(dir);
   fs::create_directories(dir / "curves");
   for (const char* f : {"literature_points.csv", "literature_trends.csv", "paper_claims.csv"})
@@ -257,6 +236,26 @@ TEST(Checks, DigitisedCurveIsUsedAndJudged) {
   // Model A/A0 = 1 - 0.5 (1 - x): 0.8 and 0.65 at 0.6 and 0.3 against 0.943 and 0.9.
   EXPECT_EQ(c->verdict, "FAIL");
   EXPECT_NE(c->measured.find("RMS"), std::string::npos);
+  auto verdict_against = [&](const std::string& points, const std::vector<CaseRun>& runs) {
+    std::ofstream(dir / "curves" / "apple_A.csv") << "# source: test\n# figure: none\n# material: apple\n"
+                                                     "# quantity: A/A0\nx_over_x0,value,band\n"
+                                                  << points;
+    const auto res = run_checks(runs, load_reference(dir.string()), CheckConfig{});
+    const CheckResult* r = find(res, "curve", "apple_dense_quick");
+    return r ? r->verdict.text() + std::string(" | ") + r->measured : std::string("missing");
+  };
+  // The model's own curve: PASS.
+  const std::string own = "1.0,1.0,\n0.6,0.8,\n0.3,0.65,0.02\n";
+  EXPECT_EQ(verdict_against(own, healthy()).substr(0, 4), "PASS");
+  // Read at the moisture the cells hold: the same areas at measured X/X0 0.8
+  // and 0.5 (cells that kept water) are 0.1 and 0.1 off that curve.
+  auto wet = healthy();
+  wet[0].states[1].x_measured = 0.8, wet[0].states[2].x_measured = 0.5;
+  EXPECT_EQ(verdict_against(own, wet).substr(0, 4), "FAIL");
+  // A curve that covers none of the states decides nothing.
+  const std::string none = verdict_against("0.45,0.8,\n0.4,0.75,\n", healthy());
+  EXPECT_EQ(none.substr(0, 14), "NOT APPLICABLE") << none;
+  EXPECT_NE(none.find("over 0 states"), std::string::npos) << none;
   fs::remove_all(dir);
 }
 
@@ -389,9 +388,18 @@ TEST(Checks, ClumpedFluidFailsTheOrderCheck) {
   const CheckResult* bad = find(cs, "fluid_order", "apple_dense_quick");
   EXPECT_EQ(bad->verdict, "FAIL");
   EXPECT_NE(bad->measured.find("0.24"), std::string::npos) << bad->measured;
+  // A ratio that is not a number (a cell with no fluid pair) fails, whatever the other cells say.
+  runs[0].states[2].cell_nearest_ratio = {0.85, std::nan("")};
+  cs = run_checks(runs, ref, CheckConfig{});
+  const CheckResult* nan = find(cs, "fluid_order", "apple_dense_quick");
+  EXPECT_EQ(nan->verdict, "FAIL") << nan->measured;
+  EXPECT_NE(nan->measured.find("not a number at X/X0=0.3 cell 1"), std::string::npos) << nan->measured;
   runs[0].states.clear();
   cs = run_checks(runs, ref, CheckConfig{});
   EXPECT_EQ(find(cs, "fluid_order", "apple_dense_quick")->verdict, "NOT APPLICABLE");
+  // With no state there is nothing to judge: the other per-case checks say so too.
+  EXPECT_EQ(find(cs, "consistency", "apple_dense_quick")->verdict, "NOT APPLICABLE");
+  EXPECT_EQ(find(cs, "mass_balance", "apple_dense_quick")->verdict, "NOT APPLICABLE");
 }
 
 // A case of the other reading, run beside the judged ones for the report's

@@ -109,15 +109,19 @@ void consistency(const CheckInput& in, const Item& it, Recorder& rec) {
 void fluid_order(const CheckInput& in, const Item& it, Recorder& rec) {
   const CaseRun& c = *it.run;
   double worst = INFINITY;
-  std::string where = "-";
+  std::string where = "-", missing;
   for (const auto& s : c.states) {
     if (s.stop_reason == "physical_limit") continue;  // not a result (see consistency)
-    for (size_t k = 0; k < s.cell_nearest_ratio.size(); ++k)
-      if (s.cell_nearest_ratio[k] < worst)
-        worst = s.cell_nearest_ratio[k], where = "X/X0=" + fmt(s.x_nominal) + " cell " + std::to_string(k);
+    for (size_t k = 0; k < s.cell_nearest_ratio.size(); ++k) {
+      const std::string here = "X/X0=" + fmt(s.x_nominal) + " cell " + std::to_string(k);
+      // Not a number: the cell had no fluid pair to measure, a broken state, never a pass.
+      if (!std::isfinite(s.cell_nearest_ratio[k])) missing += (missing.empty() ? "" : ", ") + here;
+      else if (s.cell_nearest_ratio[k] < worst) worst = s.cell_nearest_ratio[k], where = here;
+    }
   }
-  rec.add("fluid_order", "fluid not clumped: nearest-neighbour distance over spacing, per cell and state", c.name,
-          pass_fail(std::isfinite(worst), worst >= in.cfg.nearest_ratio_min), "lowest " + fmt(worst) + " (" + where + ")",
+  const Verdict v = !missing.empty() ? Verdict::Fail : pass_fail(std::isfinite(worst), worst >= in.cfg.nearest_ratio_min);
+  rec.add("fluid_order", "fluid not clumped: nearest-neighbour distance over spacing, per cell and state", c.name, v,
+          (missing.empty() ? "" : "not a number at " + missing + "; ") + "lowest " + fmt(worst) + " (" + where + ")",
           ">= " + fmt(in.cfg.nearest_ratio_min), "cell mean",
           "a regular fluid gives 0.8-0.9 and random points 0.5; pairs of particles count W(0) twice in every SPH sum",
           worst);

@@ -126,7 +126,7 @@ void curve(const CheckInput& in, const Item&, Recorder& rec) {
       double ss = 0, band = 0;
       int n = 0;
       for (const auto& s : c->states) {
-        const double v = cv.at(s.x_nominal);
+        const double v = cv.at(s.x_measured);  // the moisture the cells hold, not their label
         if (!s.equilibrium || !std::isfinite(v)) continue;
         ss += std::pow(mit->second(s) - v, 2);
         ++n;
