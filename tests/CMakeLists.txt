@@ -21,6 +21,7 @@ add_executable(drycell_tests
   test_calibration.cpp
   test_checks.cpp
   test_checks_csv.cpp
+  test_claims.cpp
   test_profile.cpp
   test_checkpoint.cpp
   test_hard_cases.cpp
