@@ -85,8 +85,10 @@ TEST(Osmosis, NoFlowAtTurgorEquilibrium) {
   // rho0 with P_T = -Pi: P + Pi is 0 up to the one rounding of rho*/Z (~3e-8 Pa),
   // so the flow is ~1e-13 of the flow at 0.1 % compression.
   const State eq = osmosis_state(1.0), off = osmosis_state(1.001);
-  const int i = eq.cells[0].fluid_begin;
-  EXPECT_LE(std::abs(eq.p.dmass[i]), 1e-10 * std::abs(off.p.dmass[i]));
+  const Cell& c = eq.cells[0];
+  ASSERT_GT(c.fluid_count, 1);
+  for (int i = c.fluid_begin; i < c.fluid_begin + c.fluid_count; ++i)
+    EXPECT_LE(std::abs(eq.p.dmass[i]), 1e-10 * std::abs(off.p.dmass[i])) << "particle " << i;
 }
 
 }  // namespace

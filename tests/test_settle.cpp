@@ -1,8 +1,13 @@
-// [run] settle = "fast" (docs/time-to-solution.md) changes the path to each
-// turgid equilibrium, not the equilibrium: the same single cell and a small
-// tissue, run with both modes, end at the same areas and pressures, and the
-// fast mode gets the tissue there in fewer steps. The settle factors themselves: the physical
-// wall mass is still what is reported, and the dynamics mode is untouched.
+// [run] settle = "fast" (docs/time-to-solution.md) under the model it was
+// measured on, per-particle osmosis and the lagged density (D24, D25; the
+// library's until 2026-12-22): there it changes the path to each turgid
+// equilibrium, not the equilibrium - the same single cell and a small tissue,
+// run with both modes, end at the same areas and pressures, and the fast mode
+// gets the tissue there in fewer steps (a step count, deterministic). Under
+// the library's bulk-mean law it does not (a fresh cell's area moves by
+// 1.5e-3, the tissue takes more steps): these tests pin the mode's old model,
+// they do not claim it for the library's. The settle factors themselves: the
+// physical wall mass is still what is reported, and the dynamics mode is untouched.
 #include <gtest/gtest.h>
 
 #include "helpers.hpp"

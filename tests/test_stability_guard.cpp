@@ -74,6 +74,35 @@ TEST(StabilityGuard, CatchesWallInsideAnotherCell) {
   EXPECT_TRUE(d.check == "cells_interpenetrate" || d.check == "fluid_escaped") << d.check;
 }
 
+// The interpenetration guard on its own: the wall particle of cell 0 nearest
+// cell 1 pushed just past cell 1's wall. Cell 0's ring only bulges outward,
+// so every fluid particle stays inside its own wall and only this guard can fire.
+TEST(StabilityGuard, NamesAWallParticleJustInsideItsNeighbour) {
+  State s = make_state(apple(), 6, {2});
+  for (int i = 0; i < s.p.size(); ++i) s.p.rho[i] = s.p.is_fluid(i) ? s.mat.rho0 : 0.0;
+  const auto other = wall_polygon(s, 1);
+  const Eigen::Vector2d centre = polygon_shape(other).centroid;
+  int k = -1;
+  for (int i = s.cells[0].wall_begin; i < s.cells[0].wall_begin + s.cells[0].wall_count; ++i)
+    if (k < 0 || (s.p.x.col(i) - centre).norm() < (s.p.x.col(k) - centre).norm()) k = i;
+  const Eigen::Vector2d from = s.p.x.col(k);
+  double t = 0;
+  while (t < 1 && !point_in_polygon(from + t * (centre - from), other)) t += 0.005;
+  ASSERT_LT(t, 1);
+  s.p.x.col(k) = from + (t + 0.01) * (centre - from);  // a hair inside cell 1
+  for (int c = 0; c < 2; ++c) {
+    const auto poly = wall_polygon(s, c);
+    for (int i = s.cells[c].fluid_begin; i < s.cells[c].fluid_begin + s.cells[c].fluid_count; ++i)
+      ASSERT_TRUE(point_in_polygon(s.p.x.col(i), poly)) << "fluid " << i << " left cell " << c;
+  }
+  const Diagnostic d = check_stability(s, StabilityLimits{});
+  ASSERT_TRUE(d.unstable);
+  EXPECT_EQ(d.check, "cells_interpenetrate") << d.message;
+  EXPECT_EQ(d.cell, 0);
+  EXPECT_EQ(d.particle, k);
+  EXPECT_NE(d.message.find("inside cell 1"), std::string::npos) << d.message;
+}
+
 TEST(StabilityGuard, CatchesDensityOutOfBand) {
   State s = settled_cell();
   const int i = first_fluid(s, 0) + 3;
@@ -132,7 +161,7 @@ TEST(StabilityGuard, RunStopsAtInjectedNaN) {
 // and no result files.
 TEST(StabilityGuard, UnstableRunWritesNoResults) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / "drycell_unstable_test";
+  const fs::path dir = drycell::test::temp_path("drycell_unstable_test");
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ifstream in(source_path("cases/turgor/single_cell/apple_fresh_turgor_coarse.toml"));

@@ -96,6 +96,7 @@ TEST(TissuePolygons, PectinPoresAndPorosityAtSetUp) {
   EXPECT_EQ(s.cells.size(), 32u);
   EXPECT_EQ(s.pores.size(), 7u);
   // Every pectin bond joins two different cells at exactly T_p.
+  ASSERT_FALSE(s.pectin.empty());
   for (const auto& b : s.pectin) {
     EXPECT_NE(s.p.cell[b.k], s.p.cell[b.m]);
     EXPECT_NEAR(b.rest, apple().Tp, 1e-9 * apple().Tp);
@@ -107,6 +108,7 @@ TEST(TissuePolygons, PectinPoresAndPorosityAtSetUp) {
   // Seven removed hexagons of area 3 sqrt(3)/2 side^2 plus their share of the
   // pectin gaps, over the tissue outline: 20.4 % at set-up (the paper: "about 20 %").
   EXPECT_NEAR(m.porosity, 0.204, 0.005);
+  ASSERT_EQ(m.pores.size(), 7u);
   for (const auto& p : m.pores) EXPECT_GT(p.A, 1.46e-8);  // at least the removed hexagon
   double cells = 0;
   for (const auto& c : m.cells) cells += c.shape.A;
@@ -120,7 +122,7 @@ TEST(TissueRun, DriedDenseTissueCellsNeverInterpenetrate) {
   namespace fs = std::filesystem;
   Scene sc = load_scene(source_path("cases/turgor/tissue/apple_mini_turgor_quick.toml"));
   sc.layout.removed.clear();
-  sc.layout.row_counts = {3, 2, 3};  // 8 cells: every cell touches others, seconds to run
+  sc.layout.row_counts = {3, 2, 3};  // 8 cells: every cell touches others (some 45 s on a busy machine)
   sc.states = {1.0, 0.4};
   sc.name = "apple_mini_dense_test";
   const fs::path dir = test::fresh_temp_dir("drycell_tissue_test");
@@ -149,6 +151,11 @@ TEST(TissueRun, DriedDenseTissueCellsNeverInterpenetrate) {
     if (cell >= static_cast<int>(walls.size())) walls.resize(cell + 1);
     walls[cell].emplace_back(x, y);
   }
+  // The snapshot was read to its end, and every cell's ring is in it: a
+  // changed column layout cannot leave nothing to test.
+  ASSERT_FALSE(in.fail()) << "final.xyz did not parse as kind x y z cell vx vy p rho m";
+  ASSERT_EQ(walls.size(), res.states[1].result.final.cells.size());
+  for (size_t c = 0; c < walls.size(); ++c) ASSERT_GE(walls[c].size(), 12u) << "cell " << c;
   int inside = 0;
   for (size_t a = 0; a < walls.size(); ++a)
     for (size_t b = 0; b < walls.size(); ++b)
