@@ -12,6 +12,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # -fno-math-errno changes no value: sqrt is then the one instruction, with no
 # errno branch in the pair loops.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -fno-math-errno -DNDEBUG")
+# No fused multiply-add contraction (GCC's C++ default is "fast"): on a target
+# with FMA (aarch64, -march=native) a*b+c would round once instead of twice
+# and the golden files (bitwise, tests/golden/) would differ by machine.
+add_compile_options(-ffp-contract=off)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)

@@ -3,7 +3,7 @@
 // state; and a short whole run of the mini tissue. Compared at 1 and 2
 // threads. Tolerance: none, bitwise. The loops sum in a fixed order whatever
 // the thread count, and the build has no -ffast-math and no FMA contraction
-// (-std=c++20, baseline x86-64), so the same source gives the same bits; any
+// (-ffp-contract=off, CMakeLists.txt), so the same source gives the same bits; any
 // difference is a change of the arithmetic, which is what these tests are
 // for. A deliberate change regenerates the files (tests/golden/README.md):
 //   DRYCELL_REGENERATE_GOLDEN=1 build/tests/drycell_tests --gtest_filter='*Golden*'
