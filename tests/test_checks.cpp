@@ -359,17 +359,18 @@ TEST(Checks, EndpointInterpolatesOrExtrapolatesOnMeasuredMoisture) {
   const Reference ref = load_reference(source_path("reference_data"));
   auto runs = healthy();
   auto cs = run_checks(runs, ref, CheckConfig{});
-  bool pass = false, fail = false;
+  std::map<std::string, std::string> verdict;  // quantity -> verdict over the three apple tissues
   for (const auto& r : cs)
     if (r.group == "endpoint" && r.subject == "apple tissue") {
       EXPECT_NE(r.reason.find("EXTRAPOLATED"), std::string::npos);
-      pass = pass || r.verdict == "PASS";
-      fail = fail || r.verdict == "FAIL";
+      verdict[r.check.substr(0, r.check.find(' '))] = r.verdict.text();
     }
-  // Extrapolated A/A0 0.505-0.60 against 0.40: FAIL; R/R0 0.93 against 1.05: FAIL;
-  // C/C0 0.965 against 1.00 within 0.05: PASS.
-  EXPECT_TRUE(pass);
-  EXPECT_TRUE(fail);
+  // Extrapolated to 0.01 through 0.6 and 0.3: A/A0 0.505-0.604 against 0.40,
+  // FAIL; R/R0 0.901 against 1.05, FAIL; C/C0 0.9505 against 1.00 within
+  // 0.05, PASS.
+  EXPECT_EQ(verdict["A/A0"], "FAIL");
+  EXPECT_EQ(verdict["R/R0"], "FAIL");
+  EXPECT_EQ(verdict["C/C0"], "PASS");
 }
 
 // A fluid whose cells keep their particles apart passes the order check; one

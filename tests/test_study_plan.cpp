@@ -44,6 +44,14 @@ TEST(StudyLayouts, RandomNumbersAreOurOwnAndRepeatable) {
     seen.insert(v);
   }
   EXPECT_EQ(seen.size(), 5u);
+  // The published SplitMix64 (Steele, Lea & Flood 2014; Vigna's reference
+  // code): seed 0 gives 0xe220a8397b1dcdaf first, seed 42 the three below -
+  // the same numbers on every machine and compiler, not only within a run.
+  EXPECT_EQ(SplitMix64(0).next(), 0xe220a8397b1dcdafull);
+  SplitMix64 r(42);
+  EXPECT_EQ(r.next(), 0xbdd732262feb6e95ull);
+  EXPECT_EQ(r.next(), 0x28efe333b266f103ull);
+  EXPECT_EQ(r.next(), 0x47526757130f9f52ull);
   EXPECT_EQ(layout_seed(1, "porous05", 3), layout_seed(1, "porous05", 3));
   EXPECT_NE(layout_seed(1, "porous05", 3), layout_seed(1, "porous05", 4));
   EXPECT_NE(layout_seed(1, "porous05", 3), layout_seed(1, "porous10", 3));
