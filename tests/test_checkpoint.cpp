@@ -12,6 +12,7 @@
 
 #include "helpers.hpp"
 #include "driver/run.hpp"
+#include "io/checkpoint.hpp"
 
 namespace drycell {
 namespace {
@@ -71,7 +72,9 @@ long neighbour_builds(const fs::path& summary) {
 
 // The sweep stopped after `stops` checkpoints and resumed gives the same
 // results, bit for bit, as the sweep run without a stop.
-void expect_resume_equal(const Scene& sc, int stops, const std::string& tag);
+// expect_waiting: the stop must fall in the dried state with a cell's water
+// removal waiting on the adaptive ramp's density floor.
+void expect_resume_equal(const Scene& sc, int stops, const std::string& tag, bool expect_waiting = false);
 
 class Checkpoint : public ::testing::TestWithParam<int> {};
 
@@ -90,10 +93,10 @@ TEST(Checkpoint, ResumedAdaptiveRampEqualsUninterrupted) {
   sc.effects_dried.push_back("moisture_removal");
   sc.run.half_step_density = true;
   sc.drying.density_floor = 0.9999, sc.drying.wait_limit = 1.0;
-  expect_resume_equal(sc, 4, "adaptive");
+  expect_resume_equal(sc, 4, "adaptive", true);
 }
 
-void expect_resume_equal(const Scene& sc, int stops, const std::string& tag) {
+void expect_resume_equal(const Scene& sc, int stops, const std::string& tag, bool expect_waiting) {
   const fs::path root = test::fresh_temp_dir("drycell_ckpt_" + tag);
   const SweepResult a = test::run_scene_in(sc, root / "whole");
   ASSERT_EQ(a.states.size(), 2u);
@@ -104,6 +107,13 @@ void expect_resume_equal(const Scene& sc, int stops, const std::string& tag) {
   cut.stop_after_checkpoints = stops;
   EXPECT_THROW(run_scene(sc, cut), SweepInterrupted);
   ASSERT_TRUE(fs::exists(root / "cut" / "checkpoint.bin"));
+  if (expect_waiting) {
+    const SweepCheckpoint ck = read_checkpoint((root / "cut" / "checkpoint.bin").string(), sc, scene_start_state(sc));
+    ASSERT_EQ(ck.sweep.state_index, 1) << "the stop must fall in the dried state";
+    const auto [cell, wait] = longest_wait(ck.sweep.state);
+    EXPECT_GT(wait, 0.0) << "no cell was waiting on the density floor when the sweep stopped";
+    ::testing::Test::RecordProperty("waiting_cell", std::to_string(cell));
+  }
   cut.stop_after_checkpoints = 0;
   cut.resume = true;
   const SweepResult b = run_scene(sc, cut);
