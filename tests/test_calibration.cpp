@@ -26,7 +26,8 @@ TEST(LeakageTest, PaperStrengthLeaksCalibratedHolds) {
   // Calibrated: 4e-5 s of inflation (with the paper's values a quarter of the
   // fluid was outside within this time: decision D4), nothing escapes.
   const StateResult held = run_fresh(sc, 4e-5);
-  EXPECT_NE(held.stop_reason, "unstable") << held.diag.message;
+  // It ran its whole time (the guard, which checks containment, never fired).
+  EXPECT_EQ(held.stop_reason, "max_time") << held.diag.message;
   // The paper's values read in SI.
   sc.material.lj_calibration = 1.0;
   const StateResult leak = run_fresh(sc, 4e-5);
