@@ -441,3 +441,34 @@ TEST(Checks, OtherReadingIsShownNotJudged) {
   EXPECT_FALSE(judged(base).empty());
   EXPECT_EQ(judged(base), judged(cs));
 }
+
+// Containment fails with the guard's own line when a state stopped unstable;
+// the fresh shape passes within its 10 % band of the literature's fresh mean
+// (apple 20,000 um2), fails outside it, and says NOT APPLICABLE with no fresh state.
+TEST(Checks, ContainmentAndFreshShapeGiveTheirVerdicts) {
+  const Reference ref = load_reference(source_path("reference_data"));
+  auto verdict = [&](const std::vector<CaseRun>& runs, const std::string& group, const std::string& subject,
+                     const std::string& check) {
+    for (const auto& c : run_checks(runs, ref, CheckConfig{}))
+      if (c.group == group && c.subject == subject && c.check.rfind(check, 0) == 0)
+        return c.verdict.text() + std::string(" | ") + c.measured;
+    return std::string("missing");
+  };
+  auto runs = healthy();
+  EXPECT_EQ(verdict(runs, "containment", "apple_dense_quick", "").substr(0, 4), "PASS");
+  runs[0].states[2].stop_reason = "unstable";
+  runs[0].states[2].diagnostic = "fluid_escaped at step 1234";
+  const std::string broken = verdict(runs, "containment", "apple_dense_quick", "");
+  EXPECT_EQ(broken.substr(0, 4), "FAIL") << broken;
+  EXPECT_NE(broken.find("X/X0=0.3: fluid_escaped at step 1234"), std::string::npos) << broken;
+
+  runs = healthy();
+  for (auto& c : runs) c.states[0].mean_A_um2 = 20500;
+  EXPECT_EQ(verdict(runs, "fresh_shape", "apple tissue", "A_um2").substr(0, 4), "PASS");
+  runs[1].states[0].mean_A_um2 = 30000;  // one tissue's fresh cells half as large again
+  const std::string big = verdict(runs, "fresh_shape", "apple tissue", "A_um2");
+  EXPECT_EQ(big.substr(0, 4), "FAIL") << big;
+  EXPECT_NE(big.find("porous05 3e+04"), std::string::npos) << big;  // three digits
+  for (auto& c : runs) c.states.clear();
+  EXPECT_EQ(verdict(runs, "fresh_shape", "apple tissue", "A_um2").substr(0, 14), "NOT APPLICABLE");
+}
