@@ -84,9 +84,21 @@ TEST(StudyReport, Claim3PassFailInconclusive) {
   EXPECT_EQ(verdict3({0.50, 0.51, 0.49}, {0.60, 0.61, 0.59}), "PASS");
   EXPECT_EQ(verdict3({0.60, 0.61, 0.59}, {0.50, 0.51, 0.49}), "FAIL");
   EXPECT_EQ(verdict3({0.40, 0.60, 0.52}, {0.55, 0.45, 0.60}), "INCONCLUSIVE");
-  // One porous level only: claim 3 does not apply.
+  // The first layouts alone: p20 0.60 against p05 0.50, PASS; reversed, FAIL.
+  const auto s = make({{"p05", 2, {0.4, 0.4}, {0.50, 0.60}, {0.9, 0.9}}, {"p20", 7, {0.4, 0.4}, {0.60, 0.45}, {0.9, 0.9}}});
+  EXPECT_EQ(claim(judge_claims(s.plan, s.runs), 3).single_layout, "PASS");
+  const auto r = make({{"p05", 2, {0.4, 0.4}, {0.60, 0.45}, {0.9, 0.9}}, {"p20", 7, {0.4, 0.4}, {0.50, 0.60}, {0.9, 0.9}}});
+  EXPECT_EQ(claim(judge_claims(r.plan, r.runs), 3).single_layout, "FAIL");
+  // One porous level only: claim 3 (and 5) do not apply, by the ensemble or the first layout.
   const auto one = make({{"dense", 0, {0.4}, {NAN}, {NAN}}, {"p05", 2, {0.4, 0.41}, {0.5, 0.6}, {0.9, 0.8}}});
-  EXPECT_EQ(claim(judge_claims(one.plan, one.runs), 3).verdict, "NOT APPLICABLE");
+  for (int id : {3, 5}) {
+    EXPECT_EQ(claim(judge_claims(one.plan, one.runs), id).verdict, "NOT APPLICABLE") << "claim " << id;
+    EXPECT_EQ(claim(judge_claims(one.plan, one.runs), id).single_layout, "NOT APPLICABLE") << "claim " << id;
+  }
+  // One level only: claim 1 has nothing to compare.
+  const auto alone = make({{"dense", 0, {0.4, 0.41}, {NAN, NAN}, {NAN, NAN}}});
+  EXPECT_EQ(claim(judge_claims(alone.plan, alone.runs), 1).verdict, "NOT APPLICABLE");
+  EXPECT_EQ(claim(judge_claims(alone.plan, alone.runs), 1).single_layout, "NOT APPLICABLE");
 }
 
 TEST(StudyReport, Claim5PassFailInconclusive) {
