@@ -75,8 +75,10 @@ TEST(CellMeanOsmosis, SameCellTotalEqualMasses) {
   // 1e-3 density spread; per cell only by that spread (dm/dt ~ rho).
   EXPECT_GT(spread_particle, 0.5);
   EXPECT_LT(spread_cell, 2e-3);
-  // The cell's total rate agrees to the density-pressure covariance, small.
-  EXPECT_NEAR(per_cell, per_particle, 0.02 * std::abs(per_particle));
+  // The cell's total rate agrees to the density-pressure covariance, small:
+  // 1.7e-4 of the total here (measured 2026-12-24); 1e-3 holds it to that order.
+  RecordProperty("relative_difference", test::sci(std::abs(per_cell - per_particle) / std::abs(per_particle)));
+  EXPECT_NEAR(per_cell, per_particle, 1e-3 * std::abs(per_particle));
 }
 
 // "bulk_mean" (the library's law, D25): every particle of a cell takes in

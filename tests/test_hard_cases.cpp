@@ -116,7 +116,8 @@ TEST(HardCases, EqualMassOsmosisNeedsTheHalfStepDensity) {
       EXPECT_TRUE(fresh.equilibrium) << fresh.stop_reason;
     } else {
       EXPECT_TRUE(fresh.diag.unstable) << "the lagged density was expected to fail here: " << fresh.stop_reason;
-      EXPECT_LT(fresh.steps, 20000);
+      RecordProperty("lagged_steps", std::to_string(fresh.steps));
+      EXPECT_LT(fresh.steps, 2000);  // 985 when measured (2026-12-24)
     }
   }
   fs::remove_all(dir);
