@@ -83,7 +83,7 @@ gtest_discover_tests(drycell_tests
 # broke CI's report only; see the script).
 add_test(NAME report_long_path COMMAND bash ${CMAKE_SOURCE_DIR}/tests/report_long_path.sh ${CMAKE_SOURCE_DIR})
 # Shell and gnuplot: no C++ of ours to sanitize beyond what the other tests run.
-set_tests_properties(report_long_path PROPERTIES TIMEOUT 300 LABELS no_sanitize)
+set_tests_properties(report_long_path PROPERTIES TIMEOUT 300 LABELS no_sanitize SKIP_RETURN_CODE 77)
 
 # The study engines end to end (tests/test_study_slurm.cpp): the smoke study through the local
 # runner and through real sbatch, results compared byte for byte. Skipped (GTEST_SKIP) when no

@@ -10,6 +10,9 @@
 # figure as skipped).
 set -euo pipefail
 src=$1
+# Without gnuplot there is nothing to draw: ctest reports the test skipped (exit 77, SKIP_RETURN_CODE),
+# not failed. `make test` installs gnuplot (scripts/install-deps.sh), so there it always runs.
+command -v gnuplot > /dev/null || { echo "report_long_path: skipped, gnuplot not found on PATH"; exit 77; }
 base=$(mktemp -d "${TMPDIR:-/tmp}/drycell_longpath.XXXXXX")
 trap 'rm -rf "$base"' EXIT
 for len in 9 23 37 51 65 340; do
