@@ -1,7 +1,10 @@
 // Golden reference files (tests/golden/, the way LAMMPS freezes its force
 // styles): for every effect of the registry, what it computes on one fixed
 // state; and a short whole run of the mini tissue. Compared at 1 and 2
-// threads. Tolerance: none, bitwise. The loops sum in a fixed order whatever
+// threads. Tolerance: none, bitwise, on the platform the files were written
+// on (tests/golden/PLATFORM; elsewhere libm's last bits may differ, and the
+// comparison is to 1e-10 of each column's scale: tests/golden_compare.hpp,
+// tests/golden/README.md). The loops sum in a fixed order whatever
 // the thread count, and the build has no -ffast-math and no FMA contraction
 // (-ffp-contract=off, CMakeLists.txt), so the same source gives the same bits; any
 // difference is a change of the arithmetic, which is what these tests are
@@ -12,6 +15,7 @@
 
 #include <cinttypes>
 #include <cstdlib>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +23,7 @@
 #include <sstream>
 
 #include "case_text.hpp"
+#include "golden_compare.hpp"
 #include "helpers.hpp"
 #include "io/atomic_file.hpp"
 #include "model/drying.hpp"
@@ -77,23 +82,28 @@ std::string describe(const State& s, const std::string& head, const std::string&
   return o.str();
 }
 
-// Regenerate, or compare line by line and name the first difference.
+// Regenerate (with tests/golden/PLATFORM, what they were written on), or
+// compare: bitwise on that platform, to a stated tolerance elsewhere
+// (tests/golden_compare.hpp), and say which.
 void check_golden(const std::string& name, const std::string& now, int threads) {
   const fs::path file = golden_dir() / name;
+  const fs::path platform = golden_dir() / "PLATFORM";
   if (regenerate() && threads == 1) {  // written at 1 thread, then compared at 2
     fs::create_directories(file.parent_path());
     test::write_text(file, now);
+    test::write_text(platform, test::golden_platform());
     return;
   }
   ASSERT_TRUE(fs::exists(file)) << file << " missing: regenerate (tests/golden/README.md)";
-  const std::string ref = test::read_text(file);
-  std::istringstream a(ref), b(now);
-  std::string la, lb;
-  for (int line = 1; std::getline(a, la); ++line) {
-    if (!std::getline(b, lb)) lb = "(end)";
-    ASSERT_EQ(la, lb) << file << ":" << line << " differs at " << threads << " thread(s)";
+  ASSERT_TRUE(fs::exists(platform)) << platform << " missing: regenerate (tests/golden/README.md)";
+  const std::string written_on = test::read_text(platform), here = test::golden_platform();
+  const auto r = test::compare_golden(file.string(), test::read_text(file), now, written_on == here);
+  ASSERT_TRUE(r.accepted) << r.message << " at " << threads << " thread(s)"
+                          << (r.bitwise ? "" : "\nwritten on:\n" + written_on + "this build:\n" + here);
+  if (!r.bitwise) {
+    ::testing::Test::RecordProperty("golden_comparison", r.message);
+    std::printf("[golden] %s: %s\n", name.c_str(), r.message.c_str());
   }
-  EXPECT_FALSE(std::getline(b, lb)) << file << ": the computation has more lines than the file";
 }
 
 // The one fixed state every effect is evaluated on: six apple cells at 12
@@ -247,6 +257,60 @@ TEST(GoldenRun, DefaultPorousTissueThreeHundredSteps) {
 }
 TEST(GoldenRun, DefaultPorousTissueDriesThreeHundredSteps) {
   golden_run("cases/tissue/apple_porous20_quick.toml", "run_apple_porous20_default_dry_300.txt", 0.8);
+}
+
+// The comparison itself, on a small file of the golden form: it must be able
+// to refuse on both platforms and to accept a last-bit change only off the
+// platform the files were written on.
+const std::string kSmallGolden =
+    "# DryCell golden: effect x\nparticles 3 cells 1 h 7.4999999999999993e-06\nenergy none\nhash c4f58892115316c8\n"
+    "cell 0 1.5 2.0000000000000004e-06 -1.2e-22 0 1e-09\ncell 1 1.5 -3.1e-06 4.5e-12 0 1e-09\n";
+
+std::string replaced(std::string t, const std::string& from, const std::string& to) {
+  const auto at = t.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return at == std::string::npos ? t : t.replace(at, from.size(), to);
+}
+
+TEST(GoldenCompare, SamePlatformIsBitwise) {
+  EXPECT_TRUE(test::compare_golden("f", kSmallGolden, kSmallGolden, true).accepted);
+  // One unit in the last place of one force sum.
+  const std::string last_bit = replaced(kSmallGolden, "2.0000000000000004e-06", "2.0000000000000008e-06");
+  const auto r = test::compare_golden("f", kSmallGolden, last_bit, true);
+  EXPECT_FALSE(r.accepted);
+  EXPECT_NE(r.message.find("f:5 differs"), std::string::npos) << r.message;
+}
+
+TEST(GoldenCompare, ForeignPlatformTakesTheLastBitsNotAChange) {
+  // Last bits, a near-zero sum moved relative to itself but not to its column's
+  // scale (4.5e-12), and the hash: accepted, and said to be not bitwise.
+  std::string noise = replaced(kSmallGolden, "2.0000000000000004e-06", "2.0000000000000008e-06");
+  noise = replaced(noise, "-1.2e-22", "-1.3e-22");
+  noise = replaced(noise, "c4f58892115316c8", "0123456789abcdef");
+  const auto ok = test::compare_golden("f", kSmallGolden, noise, false);
+  EXPECT_TRUE(ok.accepted) << ok.message;
+  EXPECT_FALSE(ok.bitwise);
+  EXPECT_GT(ok.worst_relative, 0.0);
+  EXPECT_NE(ok.message.find("not bitwise"), std::string::npos);
+  // A change of the arithmetic (1e-6 relative) is still refused, naming the field.
+  const auto changed = test::compare_golden("f", kSmallGolden, replaced(kSmallGolden, "-3.1e-06", "-3.1000031e-06"), false);
+  EXPECT_FALSE(changed.accepted);
+  EXPECT_NE(changed.message.find("f:6 field 4"), std::string::npos) << changed.message;
+  // So are a header line, a text field and a line count.
+  EXPECT_FALSE(test::compare_golden("f", kSmallGolden, replaced(kSmallGolden, "effect x", "effect y"), false).accepted);
+  EXPECT_FALSE(test::compare_golden("f", kSmallGolden, replaced(kSmallGolden, "energy none", "energy 0"), false).accepted);
+  EXPECT_FALSE(test::compare_golden("f", kSmallGolden, kSmallGolden + "cell 2 1 1 1 1 1\n", false).accepted);
+}
+
+TEST(GoldenCompare, ThisBuildIsThePlatformTheFilesWereWrittenOn) {
+  // Not an assertion that every machine is the reference: it records which
+  // comparison the golden tests make here, so a report of a foreign-platform
+  // run says so.
+  const fs::path platform = golden_dir() / "PLATFORM";
+  ASSERT_TRUE(fs::exists(platform));
+  const bool same = test::read_text(platform) == test::golden_platform();
+  ::testing::Test::RecordProperty("golden_platform", same ? "reference (bitwise)" : "foreign (tolerance)");
+  if (!same) GTEST_SKIP() << "written on:\n" << test::read_text(platform) << "this build:\n" << test::golden_platform();
 }
 
 }  // namespace
