@@ -135,3 +135,53 @@ TEST(Claims, PerimeterIndependentGivesEachVerdict) {
   std::erase_if(runs, [](const CaseRun& c) { return c.material == "apple" && c.variant != "dense"; });
   EXPECT_EQ(claim_verdict(runs, s, src), "NOT APPLICABLE");
 }
+
+// A profile that ran the tissues at two resolutions compares like with like
+// (a porous tissue with the dense one of its own resolution), one row per
+// resolution, and the margin is how far the same difference moves between
+// them: a shift every tissue shares is not noise on the difference.
+TEST(Claims, TwoResolutionsCompareLikeWithLike) {
+  const std::string src = "Porosity resists shrinkage";
+  const Reference ref = load_reference(source_path("reference_data"));
+  auto find = [](const std::vector<CaseRun>& runs, const std::string& name) {
+    for (const auto& c : runs)
+      if (c.name == name) return c;
+    throw std::runtime_error("no case " + name);
+  };
+  auto at_paper = [](CaseRun c, double shift) {
+    c.name.replace(c.name.rfind("_quick"), 6, "_paper");
+    c.resolution = "paper";
+    for (auto& s : c.states)
+      if (s.x_nominal < 1) s.A += shift;
+    return c;
+  };
+  const auto quick = synthetic_healthy();  // apple at 0.3: dense 0.65, porous05 0.685, porous20 0.72
+  // Every apple tissue 0.05 higher at paper resolution: the differences (0.035, 0.07) do not move, so
+  // they decide; a margin of each tissue's own move (0.05) would leave porous05's undecided.
+  auto runs = quick;
+  for (const char* n : {"apple_dense_quick", "apple_porous05_quick", "apple_porous20_quick"})
+    runs.push_back(at_paper(find(quick, n), 0.05));
+  EXPECT_EQ(claim_verdict(runs, "apple tissues at X/X0=0.3 (quick)", src), "PASS");
+  EXPECT_EQ(claim_verdict(runs, "apple tissues at X/X0=0.3 (paper)", src), "PASS");
+  // The dense tissue alone moves by 0.05: porous05's difference goes from +0.035 to -0.015, inside
+  // its move at both resolutions; porous20's (0.07, 0.02) too.
+  runs = quick;
+  runs.push_back(at_paper(find(quick, "apple_dense_quick"), 0.05));
+  for (const char* n : {"apple_porous05_quick", "apple_porous20_quick"}) runs.push_back(at_paper(find(quick, n), 0));
+  EXPECT_EQ(claim_verdict(runs, "apple tissues at X/X0=0.3 (quick)", src), "INCONCLUSIVE");
+  EXPECT_EQ(claim_verdict(runs, "apple tissues at X/X0=0.3 (paper)", src), "INCONCLUSIVE");
+  // Only the dense tissue ran at paper resolution, listed first: the quick porous tissues are still
+  // compared with the quick dense one (0.65, not 0.70), the margin is the dense tissue's own move
+  // (0.05: porous05 undecided), and no paper row compares nothing.
+  runs = quick;
+  runs.insert(runs.begin(), at_paper(find(quick, "apple_dense_quick"), 0.05));
+  std::string measured;
+  int rows = 0;
+  for (const auto& c : run_checks(runs, ref, CheckConfig{}))
+    if (c.group == "claim" && c.check.find(src) != std::string::npos && c.subject.find("apple") == 0) {
+      measured = c.measured, ++rows;
+      EXPECT_EQ(c.verdict.text(), "INCONCLUSIVE") << c.measured;
+    }
+  EXPECT_EQ(rows, 1);
+  EXPECT_NE(measured.find("porous05 0.685 vs dense 0.65 (margin 0.05"), std::string::npos) << measured;
+}

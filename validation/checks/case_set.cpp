@@ -31,12 +31,13 @@ int layout_cells(const CaseRun& c) { return c.layout_cells; }
 std::vector<const CaseRun*> select(const std::vector<CaseRun>& runs, const CaseQuery& q) {
   std::vector<const CaseRun*> out;
   const CaseRun* dense = nullptr;
+  auto at_resolution = [&](const CaseRun& r) { return !q.resolution_of || same_resolution(r, *q.resolution_of); };
   if (q.series)
     for (const auto& r : runs)
-      if (!dense && r.material == q.material && r.scene == q.scene && !porous(r)) dense = &r;
+      if (!dense && r.material == q.material && r.scene == q.scene && !porous(r) && at_resolution(r)) dense = &r;
   if (q.series && !dense) return out;
   for (const auto& r : runs) {
-    if (r.material != q.material || r.scene != q.scene) continue;
+    if (r.material != q.material || r.scene != q.scene || !at_resolution(r)) continue;
     if (q.series && layout_cells(r) != layout_cells(*dense)) continue;
     if (q.porosity == Porosity::Dense && porous(r)) continue;
     if (q.porosity == Porosity::Porous && !porous(r)) continue;
@@ -53,6 +54,11 @@ bool same_design(const CaseRun& a, const CaseRun& b) {
 bool same_resolution(const CaseRun& a, const CaseRun& b) {
   if (a.per_side > 0 && b.per_side > 0) return a.per_side == b.per_side;
   return a.resolution == b.resolution;
+}
+
+std::string resolution_label(const CaseRun& c) {
+  if (!c.resolution.empty()) return c.resolution;
+  return c.per_side > 0 ? std::to_string(c.per_side) + " a side" : "resolution unknown";
 }
 
 }  // namespace drycell::validation

@@ -20,6 +20,9 @@ struct CaseQuery {
   // first dense tissue (a smaller test tissue is not compared); none without
   // a dense tissue.
   bool series = false;
+  // Only cases at this case's resolution (a profile may hold a design at
+  // two: a claim compares like with like and takes the other as its noise).
+  const CaseRun* resolution_of = nullptr;
 };
 
 // The cases of `runs` that match, in the order of `runs`.
@@ -37,5 +40,8 @@ bool porous(const CaseRun& c);
 // its dryness states), whatever its material or resolution.
 bool same_design(const CaseRun& a, const CaseRun& b);
 bool same_resolution(const CaseRun& a, const CaseRun& b);
+// What a report calls the resolution: the case name's label ("quick",
+// "paper"), else "N a side".
+std::string resolution_label(const CaseRun& c);
 
 }  // namespace drycell::validation

@@ -80,6 +80,26 @@ double resolution_spread(const std::vector<CaseRun>& runs, const CaseRun* c, dou
   return spread;
 }
 
+double difference_spread(const std::vector<CaseRun>& runs, const CaseRun* a, const CaseRun* b, double x,
+                         const Metric& m) {
+  const double d = value_at(a, x, m) - value_at(b, x, m);
+  if (!std::isfinite(d)) return 0;
+  double spread = 0;
+  bool paired = false;
+  for (const auto& a2 : runs) {
+    if (a2.material != a->material || !same_design(a2, *a) || same_resolution(a2, *a)) continue;
+    for (const auto& b2 : runs) {
+      if (b2.material != b->material || !same_design(b2, *b) || !same_resolution(b2, a2) || &b2 == &a2) continue;
+      const double d2 = value_at(&a2, x, m) - value_at(&b2, x, m);
+      if (std::isfinite(d2)) spread = std::max(spread, std::abs(d - d2)), paired = true;
+    }
+  }
+  // One side only ran at another resolution: its own move is the one known
+  // (the other side may share it or not).
+  if (!paired) spread = std::max(resolution_spread(runs, a, x, m), resolution_spread(runs, b, x, m));
+  return spread;
+}
+
 double value_at(const CaseRun* c, double x, const Metric& m) {
   const StateRow* r = c->at(x);
   return r && r->equilibrium ? m(*r) : NAN;
@@ -99,7 +119,7 @@ Comparison exceeds(const std::vector<CaseRun>& runs, const CaseRun* a, const Cas
                    const std::string& name) {
   Comparison cmp;
   const double va = value_at(a, x, m), vb = value_at(b, x, m);
-  const double res = std::max(resolution_spread(runs, a, x, m), resolution_spread(runs, b, x, m));
+  const double res = difference_spread(runs, a, b, x, m);
   const Margin mg = noise_margin(scatter_of(a, x, name), scatter_of(b, x, name), res);
   cmp.verdict = judge(va - vb, mg);
   cmp.margin = mg.value;
@@ -108,10 +128,11 @@ Comparison exceeds(const std::vector<CaseRun>& runs, const CaseRun* a, const Cas
   return cmp;
 }
 
-Series series_of(const std::vector<CaseRun>& runs, const std::string& material) {
+namespace {
+Series series_at(const std::vector<CaseRun>& runs, const std::string& material, const CaseRun* resolution_of) {
   Series s;
-  s.dense = select(runs, {material, "tissue", Porosity::Dense, true});
-  s.porous = select(runs, {material, "tissue", Porosity::Porous, true});
+  s.dense = select(runs, {material, "tissue", Porosity::Dense, true, resolution_of});
+  s.porous = select(runs, {material, "tissue", Porosity::Porous, true, resolution_of});
   s.both = s.dense;
   s.both.insert(s.both.end(), s.porous.begin(), s.porous.end());
   s.x = lowest_common(s.both);
@@ -119,7 +140,40 @@ Series series_of(const std::vector<CaseRun>& runs, const std::string& material) 
     if (!s.lo || porosity_rank(*c) < porosity_rank(*s.lo)) s.lo = c;
     if (!s.hi || porosity_rank(*c) > porosity_rank(*s.hi)) s.hi = c;
   }
+  if (resolution_of) s.resolution = resolution_label(*resolution_of);
   return s;
+}
+}  // namespace
+
+std::vector<Series> series_by_resolution(const std::vector<CaseRun>& runs, const std::string& material) {
+  std::vector<Series> out;
+  std::vector<const CaseRun*> seen;
+  for (const auto& r : runs) {
+    if (r.material != material || r.scene != "tissue") continue;
+    if (std::any_of(seen.begin(), seen.end(), [&](const CaseRun* o) { return same_resolution(*o, r); })) continue;
+    seen.push_back(&r);
+    Series s = series_at(runs, material, &r);
+    if (!s.both.empty()) out.push_back(std::move(s));
+  }
+  if (out.empty()) out.push_back(series_at(runs, material, nullptr));
+  return out;
+}
+
+double series_spread(const std::vector<Series>& all, const Series& s,
+                     const std::function<double(const Series&, double)>& q) {
+  const double v = q(s, s.x);
+  if (!std::isfinite(v)) return 0;
+  double spread = 0;
+  for (const auto& o : all)
+    if (&o != &s)
+      if (const double w = q(o, s.x); std::isfinite(w)) spread = std::max(spread, std::abs(v - w));
+  return spread;
+}
+
+const CaseRun* counterpart(const Series& o, const CaseRun& c) {
+  for (const auto* r : o.both)
+    if (same_design(*r, c)) return r;
+  return nullptr;
 }
 
 }  // namespace drycell::validation::measures

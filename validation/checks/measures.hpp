@@ -27,8 +27,15 @@ double standard_error(const std::vector<double>& v);
 // metrics, per pore for "pore A/A0".
 double scatter_of(const CaseRun* c, double x, const std::string& metric);
 // How far the metric at state x moves between this case and the same design
-// at another resolution among `runs`: noise a claim must exceed.
+// at another resolution among `runs`: noise a claim on the value must exceed.
 double resolution_spread(const std::vector<CaseRun>& runs, const CaseRun* c, double x, const Metric& m);
+// The same for a difference a - b of two cases at one resolution: how far
+// m(a) - m(b) at state x moves when both designs are taken at another
+// resolution among `runs` (a shift both sides share is not noise on the
+// difference); where another resolution has one side only, that side's
+// move (resolution_spread); 0 where there is no other resolution.
+double difference_spread(const std::vector<CaseRun>& runs, const CaseRun* a, const CaseRun* b, double x,
+                         const Metric& m);
 // The metric at nominal state x if the case reached it in equilibrium, else NaN.
 double value_at(const CaseRun* c, double x, const Metric& m);
 
@@ -45,16 +52,27 @@ struct Comparison {
 Comparison exceeds(const std::vector<CaseRun>& runs, const CaseRun* a, const CaseRun* b, double x, const Metric& m,
                    const std::string& name);
 
-// A material's porosity series among the judged cases, compared at the
-// lowest state all of them reached.
+// A material's porosity series among the judged cases at one resolution,
+// compared at the lowest state all of them reached.
 struct Series {
   std::vector<const CaseRun*> dense, porous, both;
   const CaseRun *lo = nullptr, *hi = nullptr;  // least and most porous
   double x = -1;
+  std::string resolution;  // resolution_label of its cases
   bool dried() const { return x > 0 && x < 1; }
   // x < 0: no state the series shares (no tissue of that kind ran).
   std::string at() const { return x < 0 ? "(no common dried state)" : "at X/X0=" + fmt(x); }
 };
-Series series_of(const std::vector<CaseRun>& runs, const std::string& material);
+// One series per resolution the material's tissues were run at, in the order
+// of the cases (one, empty of cases, if none ran): a claim never compares a
+// porous tissue at one resolution with a dense one at another.
+std::vector<Series> series_by_resolution(const std::vector<CaseRun>& runs, const std::string& material);
+// How much a series quantity q(series, x) at this series' state moves in the
+// other series (other resolutions): the largest |q(s) - q(o)| where both are
+// finite, 0 if none.
+double series_spread(const std::vector<Series>& all, const Series& s,
+                     const std::function<double(const Series&, double)>& q);
+// The case of series o with c's design (its counterpart at o's resolution).
+const CaseRun* counterpart(const Series& o, const CaseRun& c);
 
 }  // namespace drycell::validation::measures
