@@ -59,7 +59,7 @@ Material load_material(const std::string& path) {
   Section top(&root, path, "");
   Section meta = top.sub("material", true);
   Material m;
-  m.name = meta.text("name");
+  m.name = meta.folder_word("name");
   meta.text("description", "");
   meta.finish();
   Section p = top.sub("parameters", true);
@@ -135,7 +135,7 @@ Scene load_scene(const std::string& case_path, const LoadOptions& opt) {
   sc.case_file = case_path;
 
   Section c = top.sub("case", true);
-  sc.name = c.text("name");
+  sc.name = c.folder_word("name");
   sc.description = c.text("description", "");
   const std::string mat_rel = c.text("material");
   c.finish();

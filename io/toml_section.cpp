@@ -78,6 +78,16 @@ std::string Section::text(const std::string& key, std::optional<std::string> fal
   return *n->value<std::string>();
 }
 
+std::string Section::folder_word(const std::string& key) {
+  const std::string v = text(key);
+  const bool ok = !v.empty() && v != "." && v != ".." &&
+                  v.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") ==
+                      std::string::npos;
+  if (!ok)
+    fail(key, "must be a word of letters, digits, '_', '-' and '.' (it names a folder; got \"" + v + "\")");
+  return v;
+}
+
 std::string Section::choice(const std::string& key, const std::vector<std::string>& allowed,
                             std::optional<std::string> fallback) {
   const std::string v = text(key, fallback);

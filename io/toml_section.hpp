@@ -40,6 +40,9 @@ class Section {
                long max = kIntMax);
   bool boolean(const std::string& key, std::optional<bool> fallback = std::nullopt);
   std::string text(const std::string& key, std::optional<std::string> fallback = std::nullopt);
+  // A text that names a folder or file (a case's run folder, a study's):
+  // letters, digits, '_', '-' and '.', not empty, not "." or "..".
+  std::string folder_word(const std::string& key);
   std::string choice(const std::string& key, const std::vector<std::string>& allowed,
                      std::optional<std::string> fallback = std::nullopt);
   // Every element finite (inf and nan are refused, as for number()).

@@ -110,6 +110,21 @@ TEST_F(CaseErrors, TheUneditedCopyLoads) {
   EXPECT_EQ(sc.material.name, "apple");
 }
 
+// A case's name names its run folder (the runner clears it before a run):
+// "..", "" or a path would reach outside the runs folder.
+TEST_F(CaseErrors, ANameThatIsNotAFolderWordIsRefused) {
+  for (const char* bad : {"..", ".", "", "../../..", "a/b", "a,b", "two words"}) {
+    const fs::path p = write_case(set_line(case_, "name", std::string("name = \"") + bad + "\""));
+    expect_error(error_of(p), p, "case.name", "it names a folder");
+  }
+  const fs::path ok = write_case(set_line(case_, "name", "name = \"apple-fresh_1.5\""));
+  EXPECT_EQ(load_scene(ok.string()).name, "apple-fresh_1.5");
+  // The material's name too (it names a study's run folders).
+  write_text(dir_ / "materials" / "apple.toml", edit(material_, "name = \"apple\"", "name = \"../apple\""));
+  const fs::path p = write_case(case_);
+  expect_error(error_of(p), dir_ / "materials" / "apple.toml", "material.name", "it names a folder");
+}
+
 TEST_F(CaseErrors, BadTomlSyntax) {
   const std::string text = set_line(case_, "max_steps", "max_steps = = 200000");
   const fs::path p = write_case(text);

@@ -217,6 +217,23 @@ TEST(StudyPlan, BadStudiesNameTheKey) {
   EXPECT_EQ(study_error("states = [1.0, 0.9, 0.95]\n").rfind("study.states: must decrease", 0), 0u);
 }
 
+// The study's name names its folder under runs/ and reports/out/: ".." or a
+// path would put (and clear) results outside them.
+TEST(StudyPlan, ANameThatIsNotAFolderWordIsRefused) {
+  for (const char* bad : {"..", "a/b", ""}) {
+    const fs::path p = drycell::test::temp_path("drycell_bad_study_name.toml");
+    std::ofstream(p) << "[study]\nname = \"" << bad
+                     << "\"\nbase = [\"cases/turgor/tissue/apple_mini_turgor_quick.toml\"]\nseed = 1\n";
+    try {
+      load_study_file(p.string());
+      ADD_FAILURE() << "name '" << bad << "' accepted";
+    } catch (const CaseError& e) {
+      EXPECT_EQ(e.key, "study.name") << e.what();
+      EXPECT_NE(e.reason.find("it names a folder"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(StudyEngine, SlurmResourcesFromCaseSize) {
   SlurmSpec s;
   s.min_time_min = 10, s.time_factor = 3;

@@ -17,7 +17,7 @@ Profile load_profile(const std::string& path, const std::string& root, const std
   Section top(&t, path, "");
 
   Section head = top.sub("profile", false);
-  p.name = head.text("name", fallback_name);
+  p.name = head.present("name") ? head.folder_word("name") : fallback_name;
   p.description = head.text("description", std::string());
   head.finish();
 

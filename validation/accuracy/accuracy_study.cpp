@@ -52,7 +52,7 @@ StudySpec load_study(const std::string& path) {
   s.file = path;
   Section root(&t, path, "");
   Section st = root.sub("study", true);
-  s.name = st.text("name");
+  s.name = st.folder_word("name");
   s.description = st.text("description", std::string());
   st.finish();
   const toml::array* arr = t["scene"].as_array();
@@ -61,7 +61,7 @@ StudySpec load_study(const std::string& path) {
     const toml::table* tab = (*arr)[k].as_table();
     Section sc(tab, path, "scene[" + std::to_string(k) + "]");
     SceneSpec e;
-    e.key = sc.text("key");
+    e.key = sc.folder_word("key");
     e.case_file = sc.text("case");
     for (long r : sc.integers("resolutions")) e.resolutions.push_back(static_cast<int>(r));
     if (e.resolutions.size() < 3) sc.fail("resolutions", "a convergence order needs at least 3 resolutions");

@@ -37,9 +37,7 @@ StudySpec load_study_file(const std::string& path) {
   Section top(&t, path, "");
   {
     Section st = top.sub("study", true);
-    s.name = st.text("name");
-    if (s.name.empty() || s.name.find_first_of("/ \t") != std::string::npos)
-      st.fail("name", "must be a non-empty word (it names the study folder)");
+    s.name = st.folder_word("name");
     s.description = st.text("description", std::string());
     s.base_cases = st.texts("base");
     if (s.base_cases.empty()) st.fail("base", "list at least one base case file");
