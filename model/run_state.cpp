@@ -88,6 +88,9 @@ StateResult run_state(Simulation& sim, double x_from, double x_to, const DryingC
       eq.allow(dryness_reached(s, x_to));
       const auto [cell, wait] = longest_wait(s);
       if (wait > dry.wait_limit) {
+        // The state it stops in is measured and written: the guard judges it
+        // first (the last regular check may be check_interval - 1 steps old).
+        if (const Diagnostic d = check_stability(s, rc.stab); d.unstable) { stop_unstable(d); break; }
         res.diag = physical_limit(s, cell, x_to, dry);
         res.stop_reason = "physical_limit";
         break;

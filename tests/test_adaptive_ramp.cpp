@@ -158,3 +158,27 @@ TEST(AdaptiveRamp, AWallThatCannotCloseIsAPhysicalLimit) {
   // 5 % of 0.4 in 2e-5 s, i.e. 2.5e-6 s in.
   EXPECT_NEAR(r.sim_time, 2.5e-6 + 1e-5, 2e-7);
 }
+
+// The state a physical limit stops in is measured and written, so the guard
+// judges it first. Nothing moves here (no neighbour rebuilds, so no guard
+// between regular checks) and the regular checks are too rare to run after
+// step 0: with the density band's floor at 0.96, above the ramp's 0.95 floor
+// it waits at, only the check at the stop can see the state leave the band.
+TEST(AdaptiveRamp, APhysicalLimitIsGuardedBeforeItIsWritten) {
+  State s = make_state(apple(), 4);
+  record_fresh_reference(s);
+  Simulation sim(s, {"continuity", "moisture_removal"});
+  RunControl rc;
+  rc.dt = 1e-8;
+  rc.max_steps = 100000;
+  rc.check_interval = 1000000;
+  rc.stab.rho_low = 0.96;
+  const StateResult r = run_state(sim, 1.0, 0.6, adaptive_ramp(2e-5, 0.95, 1e-5), rc, nullptr, nullptr);
+  EXPECT_EQ(r.stop_reason, "unstable") << r.diag.message;
+  EXPECT_EQ(r.diag.check, "density_band") << r.diag.message;
+  // The band at its default (0.8) lets the same state stop as the physical limit.
+  rc.stab = StabilityLimits{};
+  Simulation again(s, {"continuity", "moisture_removal"});
+  EXPECT_EQ(run_state(again, 1.0, 0.6, adaptive_ramp(2e-5, 0.95, 1e-5), rc, nullptr, nullptr).stop_reason,
+            "physical_limit");
+}
