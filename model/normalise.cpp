@@ -1,5 +1,7 @@
 #include "normalise.hpp"
 
+#include <cmath>
+
 namespace drycell {
 
 Normalised normalise(const SystemMetrics& now, const SystemMetrics& fresh, const State& s, bool interior_only) {
@@ -18,7 +20,13 @@ Normalised normalise(const SystemMetrics& now, const SystemMetrics& fresh, const
     m_fresh += fresh.cells[k].fluid_mass;
     ++n.n_cells;
   }
-  if (n.n_cells == 0) return n;
+  // No cell to average (a single cell's interior, a tissue whose every cell
+  // is on its boundary): undefined, not 0, which a table or figure would show
+  // as total collapse.
+  if (n.n_cells == 0) {
+    n.A = n.D = n.P = n.R = n.EL = n.C = n.x_measured = NAN;
+    return n;
+  }
   const double k = 1.0 / n.n_cells;
   n.A *= k, n.D *= k, n.P *= k, n.R *= k, n.EL *= k, n.C *= k;
   n.x_measured = m_now / m_fresh;

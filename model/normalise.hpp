@@ -8,7 +8,7 @@ namespace drycell {
 struct Normalised {
   double A = 0, D = 0, P = 0, R = 0, EL = 0, C = 0;
   double x_measured = 0;  // fluid mass now / fluid mass at fresh equilibrium
-  int n_cells = 0;
+  int n_cells = 0;  // 0: every field NaN
 };
 
 struct MeanShape {

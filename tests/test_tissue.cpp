@@ -8,7 +8,9 @@
 
 #include "helpers.hpp"
 #include "driver/run.hpp"
+#include "model/measure.hpp"
 #include "model/monitors.hpp"
+#include "model/normalise.hpp"
 #include "model/neighbours.hpp"
 
 using namespace drycell;
@@ -202,3 +204,22 @@ TEST(LjGaps, FixedAtSetUpAndWallWallSkipsBondedNeighbours) {
   EXPECT_GT(bonded_in_range, 0) << "no bonded neighbour within r0_ww: the exclusion is untested";
   EXPECT_GT(cross_cell, 0) << "the two cells' facing walls found no cell-cell partner";
 }
+
+namespace drycell {
+namespace {
+// With no interior cell the interior mean is undefined (NaN in sweep.csv and
+// the figures), not 0, which reads as total collapse.
+TEST(Normalise, NoInteriorCellIsNaNNotZero) {
+  State s = test::make_state(test::apple(), 4, {2});
+  for (Cell& c : s.cells) c.on_boundary = true;
+  Neighbours nb;
+  const SystemMetrics m = measure(s, nb, false);
+  const Normalised in = normalise(m, m, s, true), all = normalise(m, m, s, false);
+  EXPECT_EQ(in.n_cells, 0);
+  for (double v : {in.A, in.D, in.P, in.R, in.EL, in.C, in.x_measured}) EXPECT_TRUE(std::isnan(v)) << v;
+  EXPECT_EQ(all.n_cells, 2);
+  EXPECT_DOUBLE_EQ(all.A, 1.0);
+  EXPECT_DOUBLE_EQ(all.x_measured, 1.0);
+}
+}  // namespace
+}  // namespace drycell
