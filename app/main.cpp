@@ -77,7 +77,8 @@ int cmd_probe(const std::string& case_path, drycell::ProbeOptions opt, int threa
                  r.checkpoint_revision.c_str(), git_revision().c_str());
   std::printf("%s X/X0=%.2f: steps %ld to %ld, %s; %ld rows in %s\n", sc.name.c_str(), r.x_over_x0, r.first_step,
               r.last_step, r.stop_reason.c_str(), r.rows, opt.csv.c_str());
-  return 0;
+  if (r.unstable) std::fprintf(stderr, "drycell: probe went unstable: %s\n", r.stop_reason.c_str());
+  return r.unstable ? 1 : 0;
 }
 
 }  // namespace

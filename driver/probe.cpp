@@ -88,6 +88,7 @@ ProbeResult probe_checkpoint(const Scene& sc, const ProbeOptions& opt) {
   res.last_step = sim.state().step;
   res.rows = obs.rows();
   res.stop_reason = r.stop_reason + (r.diag.unstable ? " (" + r.diag.message + ")" : "");
+  res.unstable = r.diag.unstable;
   atomic_write(opt.csv, obs.csv());
   return res;
 }

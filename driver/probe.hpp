@@ -23,6 +23,7 @@ struct ProbeResult {
   double x_over_x0 = 1;
   long first_step = 0, last_step = 0, rows = 0;
   std::string stop_reason;
+  bool unstable = false;            // the guard stopped the probe: its last rows lead into the failure
   std::string checkpoint_revision;  // differs from git_revision(): the probe may not follow the sweep exactly
 };
 

@@ -5,6 +5,9 @@
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
 #include <unistd.h>
 
 namespace drycell {
@@ -12,11 +15,29 @@ namespace drycell {
 void atomic_write(const std::string& path, const std::string& content) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(path + ": cannot open for writing");
-    out << content;
-    out.flush();
-    if (!out) throw std::runtime_error(path + ": write failed");
+    // POSIX I/O: a short write, a failed fsync or close (NFS reports write
+    // errors there, the Slurm engine's shared path) leaves the old file in
+    // place, never a truncated new one.
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0) throw std::runtime_error(path + ": cannot open for writing: " + std::strerror(errno));
+    const char* p = content.data();
+    size_t left = content.size();
+    bool ok = true;
+    while (ok && left > 0) {
+      const ssize_t n = ::write(fd, p, left);
+      if (n < 0 && errno == EINTR) continue;
+      ok = n > 0;
+      if (ok) p += n, left -= static_cast<size_t>(n);
+    }
+    const int err_write = ok ? 0 : errno;
+    ok = ok && ::fsync(fd) == 0;
+    const int err_sync = ok ? 0 : errno;
+    const bool closed = ::close(fd) == 0;
+    if (!ok || !closed) {
+      const int e = err_write ? err_write : err_sync ? err_sync : errno;
+      std::filesystem::remove(tmp);
+      throw std::runtime_error(path + ": write failed: " + std::strerror(e));
+    }
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);

@@ -256,6 +256,20 @@ TEST(Checks, DigitisedCurveIsUsedAndJudged) {
   const std::string none = verdict_against("0.45,0.8,\n0.4,0.75,\n", healthy());
   EXPECT_EQ(none.substr(0, 14), "NOT APPLICABLE") << none;
   EXPECT_NE(none.find("over 0 states"), std::string::npos) << none;
+  // A field that is not a finite number is refused, naming the file and line
+  // (strtod would read "nan", and an unchecked band "0.o5" as no band).
+  for (const char* bad : {"1.0,1.0,\n0.3,0.9,0.o5\n", "1.0,nan,\n0.3,0.9,\n", "1.0,1.0,\ninf,0.9,\n",
+                          "1.0,1.0,\n0.3,0.9,-0.1\n", "1.5,1.0,\n0.3,0.9,\n"}) {
+    std::ofstream(dir / "curves" / "apple_A.csv") << "# source: test\n# figure: none\n# material: apple\n"
+                                                     "# quantity: A/A0\nx_over_x0,value,band\n"
+                                                  << bad;
+    try {
+      load_reference(dir.string());
+      ADD_FAILURE() << "accepted: " << bad;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("apple_A.csv: line "), std::string::npos) << e.what();
+    }
+  }
   fs::remove_all(dir);
 }
 

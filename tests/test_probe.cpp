@@ -156,6 +156,7 @@ TEST(Probe, RunsOnFromACheckpointAndLeavesItAsItWas) {
   EXPECT_EQ(r.first_step, 1000);
   EXPECT_EQ(r.last_step, 1300);
   EXPECT_EQ(r.stop_reason, "max_steps");
+  EXPECT_FALSE(r.unstable);
   EXPECT_EQ(read(dir / "checkpoint.bin"), before);
   EXPECT_FALSE(fs::exists(dir / "state_1.00"));  // no results of a state written
 
@@ -174,6 +175,14 @@ TEST(Probe, RunsOnFromACheckpointAndLeavesItAsItWas) {
   EXPECT_EQ(rows, r.rows);
   EXPECT_EQ(rows, 8 * static_cast<long>(steps.size()));  // one row per cell per sample
   EXPECT_EQ(steps, (std::set<std::string>{"1000", "1100", "1200", "1300"}));
+
+  // A probe the guard stops says so (`drycell probe` exits 1), so its rows are
+  // not read as a healthy state's: here a density band no fluid is inside.
+  Scene tight = sc;
+  tight.run.stab.rho_low = 0.9999, tight.run.stab.rho_high = 1.0001;
+  const ProbeResult bad = probe_checkpoint(tight, po);
+  EXPECT_TRUE(bad.unstable);
+  EXPECT_NE(bad.stop_reason.find("density_band"), std::string::npos) << bad.stop_reason;
 
   po.every = 150;  // not a multiple of check_interval (100): no probe at all
   try {

@@ -61,14 +61,24 @@ RefCurve load_curve(const std::string& path) {
     std::getline(ss, a, ',');
     std::getline(ss, b, ',');
     std::getline(ss, d, ',');
-    char* end = nullptr;
-    const double xv = std::strtod(a.c_str(), &end);
-    if (a.empty() || *end) throw std::runtime_error(path + ": line " + std::to_string(lineno) + ": x_over_x0 is not a number");
-    const double vv = std::strtod(b.c_str(), &end);
-    if (b.empty() || *end) throw std::runtime_error(path + ": line " + std::to_string(lineno) + ": value is not a number");
+    // Every field a finite number (strtod reads "nan" and "inf"; a band of
+    // "0.o5" would otherwise read as the default band).
+    auto number = [&](const std::string& t, const char* what) {
+      char* end = nullptr;
+      const double v = std::strtod(t.c_str(), &end);
+      if (t.empty() || *end || !std::isfinite(v))
+        throw std::runtime_error(path + ": line " + std::to_string(lineno) + ": " + what + " '" + t +
+                                 "' is not a finite number");
+      return v;
+    };
+    const double xv = number(a, "x_over_x0"), vv = number(b, "value");
+    const double band = d.empty() ? NAN : number(d, "band");
+    if (xv < 0 || xv > 1)
+      throw std::runtime_error(path + ": line " + std::to_string(lineno) + ": x_over_x0 must be within 0..1");
+    if (band < 0) throw std::runtime_error(path + ": line " + std::to_string(lineno) + ": band must not be negative");
     c.x.push_back(xv);
     c.value.push_back(vv);
-    c.band.push_back(d.empty() ? NAN : std::strtod(d.c_str(), nullptr));
+    c.band.push_back(band);
   }
   for (const char* k : {"source", "figure", "material", "quantity"})
     if (!meta.count(k)) throw std::runtime_error(path + ": header: '# " + std::string(k) + ": ...' is missing");
