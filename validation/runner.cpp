@@ -100,17 +100,21 @@ void run_cases(std::vector<CaseRun>& runs, const RunnerOptions& opt) {
   std::stable_sort(todo.begin(), todo.end(), [&](size_t a, size_t b) { return cost[a] > cost[b]; });
   std::atomic<size_t> next{0};
   std::mutex io;
+  std::string worker_error;  // the first error a worker met (a thread must not throw)
   auto worker = [&]() {
-    for (size_t q; (q = next++) < todo.size();) {
+    for (size_t q; (q = next++) < todo.size();) try {
       const size_t k = todo[q];
       CaseRun& r = runs[k];
       // An interrupted long sweep continues from its checkpoint (the result is
-      // the same bit for bit, D23); anything else starts in an empty folder.
+      // the same bit for bit, D23); anything else starts over. The earlier
+      // results are cleared by drycell itself, under the folder's lock
+      // (clear_run_results), so a runner never empties a folder another
+      // drycell is writing (that run is refused instead, exit 2).
       const bool resume = run_resumable(r.folder, keys[k]);
       if (!resume) {
-        fs::remove_all(r.folder);
         fs::create_directories(r.folder);
-        std::ofstream(r.folder + "/" + kPartialKeyFile) << keys[k];
+        fs::remove(r.folder + "/input.key");
+        atomic_write(r.folder + "/" + kPartialKeyFile, keys[k]);
       }
       r.resumed = resume;
       const std::string cmd = drycell_command(opt, opt.root + "/" + r.case_file, r.folder, 1) +
@@ -120,7 +124,7 @@ void run_cases(std::vector<CaseRun>& runs, const RunnerOptions& opt) {
       if (r.exit_code == 0 || r.exit_code == 1) {
         // 1: a state did not reach equilibrium; the checks judge it. The key is
         // written last, so an interrupted run is never reused.
-        std::ofstream(r.folder + "/input.key") << keys[k];
+        atomic_write(r.folder + "/input.key", keys[k]);
         fs::remove(r.folder + "/" + kPartialKeyFile);
       } else if (resume) {
         // A continued run that failed (a damaged checkpoint, a full disk)
@@ -130,11 +134,16 @@ void run_cases(std::vector<CaseRun>& runs, const RunnerOptions& opt) {
       std::lock_guard<std::mutex> lock(io);
       std::fprintf(stderr, "validate: %-28s exit %d%s\n", r.name.c_str(), r.exit_code,
                    resume ? " (continued from its checkpoint)" : "");
+    } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> lock(io);
+      if (worker_error.empty()) worker_error = runs[todo[q]].folder + ": " + e.what();
+      next = todo.size();  // the other workers finish their case and stop
     }
   };
   std::vector<std::thread> pool;
   for (int t = 0; t < std::max(1, opt.jobs); ++t) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
+  if (!worker_error.empty()) throw std::runtime_error(worker_error);
   for (auto& r : runs) {
     if (r.exit_code >= 2 && opt.keep_going) continue;
     if (r.exit_code >= 2)
