@@ -77,7 +77,12 @@ int main(int argc, char** argv) {
       for (size_t k = 0; k < runs.size(); ++k) {
         runs[k].name = plan.runs[k].name;
         runs[k].folder = plan.runs_dir() + "/" + plan.runs[k].name;
-        if (fs::exists(runs[k].folder + "/sweep.csv")) validation::read_results(runs[k]);
+        // Only a task that finished writes the key (task.sh): a task killed at
+        // its time limit leaves a partial sweep.csv, an old folder a stale one.
+        const Scene sc = load_scene(plan.runs[k].case_file);
+        if (validation::results_current(runs[k].folder,
+                                        validation::run_key(plan.runs[k].case_file, sc.material_file, ro)))
+          validation::read_results(runs[k]);
       }
     }
     int failed = 0;
