@@ -11,6 +11,8 @@
 #include "io/run_tables.hpp"
 #include "validation/figures/figure_data.hpp"
 #include "validation/figures/report_figures.hpp"
+#include "validation/runner.hpp"
+#include "io/scene.hpp"
 #include "validation/accuracy/accuracy_figures.hpp"
 #include "validation/study/figures.hpp"
 
@@ -163,6 +165,20 @@ TEST(ReportData, StabilityMapChoosesOtherProfilesByCaseMetadata) {
   std::vector<std::string> got;
   for (const auto& [r, src] : rs) got.push_back(r.name + " " + src);
   EXPECT_EQ(got, (std::vector<std::string>{"first other", "second other (unfinished)"}));
+  // Judged against a program: a folder whose key is today's key of its case,
+  // material and program is current; one without a key, or with another, is stale.
+  const std::string program = drycell::test::source_path("CMakeLists.txt");  // any file stands for the program
+  const std::string dense = drycell::test::source_path("cases/turgor/tissue/apple_dense_turgor_quick.toml");
+  std::ofstream(root / "runs" / "validation" / "other" / "first" / "input.key")
+      << drycell::validation::input_key(dense, drycell::load_scene(dense).material_file, program)
+      << " lowest_state 0.300000";
+  got.clear();
+  for (const auto& [r, src] : stability_runs({}, root.string(), "smoke", program)) got.push_back(r.name + " " + src);
+  EXPECT_EQ(got, (std::vector<std::string>{"first other", "second other (unfinished) (stale)"}));
+  std::ofstream(root / "runs" / "validation" / "other" / "first" / "input.key") << "0123456789abcdef";
+  got.clear();
+  for (const auto& [r, src] : stability_runs({}, root.string(), "smoke", program)) got.push_back(r.name + " " + src);
+  EXPECT_EQ(got.front(), "first other (stale)");
   fs::remove_all(root);
 }
 

@@ -88,6 +88,7 @@ int main(int argc, char** argv) {
     rep.extra_figures = accuracy_figures;
     rep.ref = &ref;
     rep.judged_reading = cfg.judged_reading;
+    rep.drycell = ro.drycell;
     rep.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     write_report_data(runs, checks, rep);
     int fig = 0;

@@ -323,7 +323,7 @@ void write_report_data(const std::vector<CaseRun>& runs, const std::vector<Check
   fs::create_directories(data);
   const Reference none;
   const Reference& ref = opt.ref ? *opt.ref : none;
-  const auto stability = stability_runs(runs, opt.root, opt.profile);
+  const auto stability = stability_runs(runs, opt.root, opt.profile, opt.drycell);
   const CalibrationTable cal = read_calibration_studies(opt.root);
   atomic_write(data + "/sweeps.csv", sweeps_csv(runs));
   atomic_write(data + "/calibration.csv", calibration_csv(cal));

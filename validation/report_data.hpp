@@ -21,6 +21,7 @@ struct ReportOptions {
   const Reference* ref = nullptr;  // literature points for the readings figure (none: no points)
   std::string judged_reading = "turgor_controlled";
   std::vector<Figure> extra_figures;  // the accuracy study's, drawn after the stability map
+  std::string drycell;  // the program the profile ran: other profiles' rows made by another are flagged stale
 };
 
 // data/checks.csv: one row per check, in run_checks order.

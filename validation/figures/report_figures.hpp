@@ -29,9 +29,14 @@ std::optional<Figure> tissue_picture(const CaseRun& run, const StateRow& state, 
 // The tissue sweeps of the stability map: this profile's, plus the dense and
 // most porous tissue of each material from the other profiles' run folders
 // under runs/validation/ (chosen by their case files, as the checks choose).
-// The second of each pair names the profile it came from.
+// The second of each pair names the profile it came from, "(unfinished)"
+// while its checkpoint is there, and "(stale)" when its input.key (or the
+// running sweep's partial key) is not that of its case file, material file
+// and `program` today: a row of an edited case or another build, shown but
+// not passed off as current. No program given: not judged.
 std::vector<std::pair<CaseRun, std::string>> stability_runs(const std::vector<CaseRun>& runs, const std::string& root,
-                                                            const std::string& profile);
+                                                            const std::string& profile,
+                                                            const std::string& program = "");
 std::optional<Figure> stability_figure(const std::vector<std::pair<CaseRun, std::string>>& rs);
 
 // Lowest dryness reached in order with equilibrium and no instability: the

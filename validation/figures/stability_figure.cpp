@@ -52,7 +52,7 @@ std::optional<CaseRun> read_folder(const fs::path& dir) {
     r.name = dir.filename().string();
     r.material = j.value("material", std::string());
     const std::string case_file = j.value("case_file", std::string());
-    if (!case_file.empty() && fs::exists(case_file)) set_metadata(r, load_scene(case_file));
+    if (!case_file.empty() && fs::exists(case_file)) set_metadata(r, load_scene(case_file)), r.case_file = case_file;
     else parse_case_name(r);  // the case file is gone: case_set falls back on the name
     r.name = dir.filename().string();
     r.folder = dir.string();
@@ -66,8 +66,23 @@ std::optional<CaseRun> read_folder(const fs::path& dir) {
 
 }  // namespace
 
+// Whether a folder's key is today's key of its inputs (the key's text up to
+// " lowest_state", which the profile adds).
+static bool inputs_current(const CaseRun& c, const std::string& program) {
+  const fs::path dir(c.folder);
+  const fs::path key_file = fs::exists(dir / "input.key") ? dir / "input.key" : dir / kPartialKeyFile;
+  if (c.case_file.empty() || !fs::exists(key_file) || !fs::exists(c.case_file)) return false;
+  try {
+    std::string key = read_file(key_file.string());
+    key = key.substr(0, key.find(" lowest_state"));
+    return key == input_key(c.case_file, load_scene(c.case_file).material_file, program);
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 std::vector<std::pair<CaseRun, std::string>> stability_runs(const std::vector<CaseRun>& runs, const std::string& root,
-                                                            const std::string& profile) {
+                                                            const std::string& profile, const std::string& program) {
   std::vector<std::pair<CaseRun, std::string>> out;
   for (const auto& r : runs)
     if (r.scene == "tissue") out.push_back({r, profile});
@@ -93,7 +108,8 @@ std::vector<std::pair<CaseRun, std::string>> stability_runs(const std::vector<Ca
       for (const CaseRun* c : series) {
         if (porosity_rank(*c) != 0 && porosity_rank(*c) != most) continue;
         const bool running = fs::exists(c->folder + "/checkpoint.bin");  // still running, or stopped
-        out.push_back({*c, prof.filename().string() + (running ? " (unfinished)" : "")});
+        const bool stale = !program.empty() && !inputs_current(*c, program);
+        out.push_back({*c, prof.filename().string() + (running ? " (unfinished)" : "") + (stale ? " (stale)" : "")});
       }
     }
   }
