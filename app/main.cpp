@@ -72,9 +72,9 @@ int cmd_probe(const std::string& case_path, drycell::ProbeOptions opt, int threa
   if (threads > 0) omp_set_num_threads(threads);
   if (opt.csv.empty()) opt.csv = opt.run_dir + "/probe.csv";
   const ProbeResult r = probe_checkpoint(sc, opt);
-  if (r.checkpoint_revision != git_revision())
-    std::fprintf(stderr, "drycell: note: checkpoint written by revision %s, probed with %s\n",
-                 r.checkpoint_revision.c_str(), git_revision().c_str());
+  if (r.checkpoint_revision != program_identity())
+    std::fprintf(stderr, "drycell: note: checkpoint written by %s, probed with %s\n", r.checkpoint_revision.c_str(),
+                 program_identity().c_str());
   std::printf("%s X/X0=%.2f: steps %ld to %ld, %s; %ld rows in %s\n", sc.name.c_str(), r.x_over_x0, r.first_step,
               r.last_step, r.stop_reason.c_str(), r.rows, opt.csv.c_str());
   if (r.unstable) std::fprintf(stderr, "drycell: probe went unstable: %s\n", r.stop_reason.c_str());

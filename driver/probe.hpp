@@ -24,7 +24,7 @@ struct ProbeResult {
   long first_step = 0, last_step = 0, rows = 0;
   std::string stop_reason;
   bool unstable = false;            // the guard stopped the probe: its last rows lead into the failure
-  std::string checkpoint_revision;  // differs from git_revision(): the probe may not follow the sweep exactly
+  std::string checkpoint_revision;  // differs from program_identity(): the probe may not follow the sweep exactly
 };
 
 // Throws std::runtime_error (file and reason) for a missing or foreign

@@ -31,7 +31,7 @@ class DriverObserver final : public SweepObserver {
   void state_done(const FinishedState& f) override { folder_.state_done(f); }
   void checkpoint(const SweepPosition& at) override {
     SweepCheckpoint ck;
-    ck.case_name = sc_.name, ck.case_digest = digest_, ck.revision = git_revision();
+    ck.case_name = sc_.name, ck.case_digest = digest_, ck.revision = program_identity();
     ck.sweep = at;
     ck.sweep_csv = folder_.sweep_csv(), ck.series_csv = folder_.series_csv();
     write_checkpoint(path_, ck);

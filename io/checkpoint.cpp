@@ -188,9 +188,9 @@ SweepCheckpoint read_checkpoint(const std::string& path, const Scene& sc, const 
   if (ck.case_name != sc.name || ck.case_digest != scene_digest(sc))
     throw std::runtime_error(path + ": written for case " + ck.case_name + " (digest " + ck.case_digest +
                              "), not for the case file as it is now; run without --resume to start over");
-  if (ck.revision != git_revision() && !any_revision)
-    throw std::runtime_error(path + ": written by program revision " + ck.revision + ", this is " +
-                             git_revision() + "; a resumed run would not match an uninterrupted one");
+  if (ck.revision != program_identity() && !any_revision)
+    throw std::runtime_error(path + ": written by program " + ck.revision + ", this is " + program_identity() +
+                             "; a resumed run would not match an uninterrupted one");
   checkpoint_fields(in, ck, &base);
   const int k = ck.sweep.state_index;
   if (k < 0 || k >= static_cast<int>(sc.states.size()) || !in.at_end())

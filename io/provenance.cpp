@@ -12,5 +12,6 @@ namespace drycell {
 
 std::string git_revision() { return DRYCELL_GIT_REV; }
 std::string build_flags() { return DRYCELL_BUILD_FLAGS; }
+std::string program_identity() { return git_revision() + " built " + build_flags(); }
 
 }  // namespace drycell

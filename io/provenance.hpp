@@ -6,10 +6,15 @@
 
 namespace drycell {
 
-// `git describe --always --dirty --abbrev=12` when CMake configured the build.
+// `git describe --always --dirty --abbrev=12` at build time; a dirty tree's
+// is followed by "+" and a hash of its edits (cmake/git_revision.cmake).
 std::string git_revision();
 // Compiler, build type and C++ flags of this build (results depend on them:
 // tests/golden/README.md).
 std::string build_flags();
+// What a checkpoint must be resumed by: the revision (a dirty tree's edits
+// included) and the build flags (a sanitizer or Debug build computes other
+// bits).
+std::string program_identity();
 
 }  // namespace drycell

@@ -13,6 +13,7 @@
 #include "helpers.hpp"
 #include "driver/run.hpp"
 #include "io/checkpoint.hpp"
+#include "io/provenance.hpp"
 
 namespace drycell {
 namespace {
@@ -201,6 +202,32 @@ TEST(Checkpoint, ResumeWithoutCheckpointIsAnError) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("checkpoint.bin: no checkpoint to resume from"), std::string::npos) << e.what();
   }
+  fs::remove_all(root);
+}
+
+// A checkpoint is resumed only by the program that wrote it: the same
+// revision (a dirty tree's edits named in it) and the same build flags (a
+// sanitizer or Debug build is another program). The probe may read it anyway.
+TEST(Checkpoint, AnotherProgramsCheckpointIsRefused) {
+  const Scene sc = small_sweep();
+  const fs::path root = test::fresh_temp_dir("drycell_ckpt_program");
+  RunOptions cut;
+  cut.out_dir = root.string();
+  cut.stop_after_checkpoints = 1;
+  EXPECT_THROW(run_scene(sc, cut), SweepInterrupted);
+  const std::string path = (root / "checkpoint.bin").string();
+  SweepCheckpoint ck = read_checkpoint(path, sc, scene_start_state(sc));
+  EXPECT_EQ(ck.revision, program_identity());
+  EXPECT_NE(ck.revision.find(build_flags()), std::string::npos);
+  ck.revision = git_revision() + " built GNU 12.2.0 Debug: -O0";
+  write_checkpoint(path, ck);
+  try {
+    read_checkpoint(path, sc, scene_start_state(sc));
+    ADD_FAILURE() << "a checkpoint of another build was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("written by program " + ck.revision), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(read_checkpoint(path, sc, scene_start_state(sc), true));
   fs::remove_all(root);
 }
 
