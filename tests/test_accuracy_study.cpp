@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "validation/accuracy/accuracy_study.hpp"
+#include "case_text.hpp"
 #include "helpers.hpp"
 
 namespace drycell {
@@ -89,5 +90,44 @@ TEST(AccuracyStudy, VariantCasesLoadUnderARelativeRoot) {
   EXPECT_EQ(scaled, 2);
 }
 
+}  // namespace
+}  // namespace drycell
+
+namespace drycell {
+namespace {
+// Errors are measured at the driest state the reference reached at
+// equilibrium, and the summary says so when its last state did not: at a
+// state that went unstable every error would be NaN and the table would say
+// nothing met any target, silently.
+TEST(AccuracyStudy, ErrorsAtTheReferencesDriestUsableState) {
+  accuracy::StudySpec spec;
+  spec.name = "t";
+  spec.scenes.push_back({});
+  spec.scenes[0].key = "cell";
+  auto variant = [](int res, bool reference, double A03, bool stable03) {
+    accuracy::Variant v;
+    v.scene = "cell", v.ladder = "resolution", v.resolution = res, v.dt_factor = 0.8, v.reference = reference;
+    v.run.name = "cell_k" + std::to_string(res);
+    for (double x : {1.0, 0.6, 0.3}) {
+      validation::StateRow r;
+      r.x_nominal = r.x_measured = x;
+      r.A = x == 1.0 ? 1.0 : x == 0.6 ? 0.7 + 0.1 / res : A03;
+      r.equilibrium = x > 0.5 || stable03;
+      r.stop_reason = r.equilibrium ? "equilibrium" : "unstable";
+      v.run.states.push_back(r);
+    }
+    return v;
+  };
+  const std::vector<accuracy::Variant> vs = {variant(4, false, 0.5, true), variant(6, false, 0.5, true),
+                                             variant(12, true, NAN, false)};
+  const fs::path out = test::fresh_temp_dir("drycell_accuracy_tables");
+  accuracy::write_study_tables(spec, vs, out.string());
+  const std::string md = test::read_text(out / "accuracy_summary.md");
+  EXPECT_NE(md.find("errors are measured at X/X0 0.6"), std::string::npos) << md;
+  const std::string cost = test::read_text(out / "accuracy_cost.csv");
+  // The 4 a side run's A/A0 error at 0.6: (0.7 + 0.1/4) - (0.7 + 0.1/12).
+  EXPECT_NE(cost.find(",0.6,0.0166667"), std::string::npos) << cost;
+  fs::remove_all(out);
+}
 }  // namespace
 }  // namespace drycell

@@ -223,7 +223,20 @@ std::vector<validation::Figure> write_study_tables(const StudySpec& spec, const 
     for (const auto& v : vs)
       if (v.scene == e.key) mine.push_back(&v), ref = v.reference ? &v : ref;
     if (!ref || !ref->run.last()) continue;
-    const double xd = ref->run.last()->x_nominal;  // the driest state
+    // The driest state the reference reached at equilibrium: errors against a
+    // state that went unstable or stopped short would all be NaN or noise.
+    double xd = NAN;
+    for (const auto& s : ref->run.states)
+      if (usable(s) && !(s.x_nominal >= xd)) xd = s.x_nominal;
+    const auto* rl = ref->run.last();
+    if (!std::isfinite(xd)) {
+      md << "**" << e.key << "**: the reference (" << ref->run.name << ") reached no state at equilibrium ("
+         << rl->stop_reason << " at X/X0 " << rl->x_nominal << "): no errors measured.\n\n";
+      continue;
+    }
+    if (xd != rl->x_nominal)
+      md << "**" << e.key << "**: the reference's driest state X/X0 " << rl->x_nominal << " ended by "
+         << rl->stop_reason << "; errors are measured at X/X0 " << xd << ", the driest it reached at equilibrium.\n\n";
     // Per run: errors at the driest state; Pareto over (wall time, |error A|).
     std::vector<double> eA(mine.size()), wt(mine.size());
     for (size_t k = 0; k < mine.size(); ++k) eA[k] = std::abs(error(*mine[k], *ref, metrics()[0], xd)), wt[k] = mine[k]->run.wall_time();
