@@ -2,6 +2,8 @@
 // which series it finds, what its sentence says from the numbers.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "helpers.hpp"
 #include "validation/readings.hpp"
 
@@ -57,4 +59,8 @@ TEST(Readings, SentenceFollowsTheNumbers) {
   const std::string good = readings_md(two_readings(0.01), Reference{}, "turgor_controlled");
   EXPECT_NE(good.find("within the paper's 3 % at every state"), std::string::npos) << good;
   EXPECT_EQ(good.find("exceeds"), std::string::npos) << good;
+  // A state whose consistency could not be measured is not "within" it.
+  const std::string unmeasured = readings_md(two_readings(NAN), Reference{}, "turgor_controlled");
+  EXPECT_EQ(unmeasured.find("at every state"), std::string::npos) << unmeasured;
+  EXPECT_NE(unmeasured.find("in 1 state(s) it could not be"), std::string::npos) << unmeasured;
 }

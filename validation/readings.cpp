@@ -130,6 +130,7 @@ std::string readings_finding(const std::vector<CaseRun>& runs, const Reference& 
   // The sentence, from the numbers of the readings table.
   double turgor_lowest = 1, turgor_moist = 0, pm_lowest = 1, pm_moist = 0, pm_cons = 0, pm_cons_at = NAN;
   bool have_t = false, have_p = false;
+  int pm_unmeasured = 0;  // states whose consistency could not be measured (NaN): not "within" anything
   for (const auto& s : series) {
     const StateRow* d = s.driest();
     if (!d) continue;
@@ -140,9 +141,11 @@ std::string readings_finding(const std::vector<CaseRun>& runs, const Reference& 
       have_p = true;
       pm_lowest = std::min(pm_lowest, d->x_measured), pm_moist = std::max(pm_moist, s.worst_moisture);
       pm_cons = std::max(pm_cons, s.worst_consistency);
-      for (const auto& r : s.rows)  // the wettest state past the paper's 3 %
+      for (const auto& r : s.rows) {  // the wettest state past the paper's 3 %
+        if (!std::isfinite(r.consistency)) ++pm_unmeasured;
         if (std::abs(r.consistency) > CheckConfig{}.consistency_tol && !(r.x_measured <= pm_cons_at))
           pm_cons_at = r.x_measured;
+      }
     }
   }
   std::string lit;
@@ -166,6 +169,10 @@ std::string readings_finding(const std::vector<CaseRun>& runs, const Reference& 
     o << " The prescribed-moisture runs reach measured X/X0 " << fmt(pm_lowest) << ", but their SPH consistency error "
       << "exceeds the paper's 3 % from measured X/X0 " << fmt(pm_cons_at, 2) << " down (worst " << fmt(100 * pm_cons, 1)
       << " %): their dry states are not yet numerically sound (docs/consistency.md).";
+  else if (have_p && pm_unmeasured > 0)
+    o << " The prescribed-moisture runs reach measured X/X0 " << fmt(pm_lowest)
+      << " with the SPH consistency error within the paper's 3 % wherever it could be measured (worst "
+      << fmt(100 * pm_cons, 1) << " %); in " << pm_unmeasured << " state(s) it could not be.";
   else if (have_p)
     o << " The prescribed-moisture runs reach measured X/X0 " << fmt(pm_lowest)
       << " with the SPH consistency error within the paper's 3 % at every state (worst " << fmt(100 * pm_cons, 1)

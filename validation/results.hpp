@@ -36,7 +36,9 @@ struct StateRow {
 struct CaseRun {
   std::string name, case_file, folder;
   std::string material, scene, variant, resolution;
-  std::string reading = "turgor_controlled";  // drying reading of the case (the loader's default; summary.json says)
+  // Drying reading: set_metadata takes it from the case file, summary.json
+  // repeats it; this default is only a hand-built run's (tests).
+  std::string reading = "turgor_controlled";
   // What the checks select by (validation/checks/case_set.hpp), filled by the
   // runner from the case file; unset in a run built by hand (tests).
   int removed_cells = -1;               // cells removed for pores: 0 for a dense tissue or a single cell
