@@ -215,6 +215,9 @@ TEST(StudyPlan, BadStudiesNameTheKey) {
   // The study's own key, not a generated case file's.
   EXPECT_EQ(study_error("states = [0.9, 1.0]\n").rfind("study.states: must start with 1.0", 0), 0u);
   EXPECT_EQ(study_error("states = [1.0, 0.9, 0.95]\n").rfind("study.states: must decrease", 0), 0u);
+  // A value listed twice would give one run folder to two runs.
+  EXPECT_EQ(study_error("[resolution]\nvalues = [4, 4]\n").rfind("resolution.values: gives the run", 0), 0u)
+      << study_error("[resolution]\nvalues = [4, 4]\n");
 }
 
 // The study's name names its folder under runs/ and reports/out/: ".." or a
