@@ -9,6 +9,7 @@
 
 #include "case_text.hpp"
 #include "helpers.hpp"
+#include "io/run_folder.hpp"
 #include "validation/runner.hpp"
 
 namespace drycell {
@@ -131,6 +132,19 @@ TEST(Cli, RunnerContinuesAnInterruptedRunFromItsCheckpoint) {
   }
   EXPECT_EQ(last.find("--resume"), std::string::npos) << last;
   EXPECT_FALSE(fs::exists(folder / "input.key"));  // the folder was emptied: the stale key is gone
+
+  // A folder another drycell is writing (its lock held) is not touched: its
+  // log and keys stay as they are, and the case is reported not run (exit 2).
+  fs::remove(folder / "checkpoint.bin");
+  std::ofstream(folder / "log.txt") << "the other run's log\n";
+  const std::string partial_before = test::read_text(folder / validation::kPartialKeyFile);
+  {
+    RunFolderLock other(folder.string());
+    const auto refused = run();
+    EXPECT_EQ(refused.exit_code, 2);
+  }
+  EXPECT_EQ(test::read_text(folder / "log.txt"), "the other run's log\n");
+  EXPECT_EQ(test::read_text(folder / validation::kPartialKeyFile), partial_before);
   fs::remove_all(dir);
 }
 

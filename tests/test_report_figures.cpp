@@ -3,6 +3,7 @@
 // set of runs and the exact text of the parts that carry those choices.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -179,6 +180,22 @@ TEST(ReportData, StabilityMapChoosesOtherProfilesByCaseMetadata) {
   got.clear();
   for (const auto& [r, src] : stability_runs({}, root.string(), "smoke", program)) got.push_back(r.name + " " + src);
   EXPECT_EQ(got.front(), "first other (stale)");
+  // A run under way (its partial key, today's): its sweep.csv counts only if
+  // written after the key, not an earlier run's left beside it.
+  const fs::path first = root / "runs" / "validation" / "other" / "first";
+  fs::remove(first / "input.key");
+  std::ofstream(first / drycell::validation::kPartialKeyFile)
+      << drycell::validation::input_key(dense, drycell::load_scene(dense).material_file, program);
+  fs::last_write_time(first / "sweep.csv", fs::last_write_time(first / drycell::validation::kPartialKeyFile) -
+                                               std::chrono::seconds(10));
+  got.clear();
+  for (const auto& [r, src] : stability_runs({}, root.string(), "smoke", program)) got.push_back(r.name + " " + src);
+  EXPECT_EQ(got.front(), "first other (stale)");
+  fs::last_write_time(first / "sweep.csv", fs::last_write_time(first / drycell::validation::kPartialKeyFile) +
+                                               std::chrono::seconds(10));
+  got.clear();
+  for (const auto& [r, src] : stability_runs({}, root.string(), "smoke", program)) got.push_back(r.name + " " + src);
+  EXPECT_EQ(got.front(), "first other");
   fs::remove_all(root);
 }
 

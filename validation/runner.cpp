@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "io/atomic_file.hpp"
+#include "io/run_folder.hpp"
 #include "io/scene.hpp"
 
 namespace drycell::validation {
@@ -113,11 +114,23 @@ void run_cases(std::vector<CaseRun>& runs, const RunnerOptions& opt) {
       // results are cleared by drycell itself, under the folder's lock
       // (clear_run_results), so a runner never empties a folder another
       // drycell is writing (that run is refused instead, exit 2).
-      const bool resume = run_resumable(r.folder, keys[k]);
-      if (!resume) {
-        fs::create_directories(r.folder);
-        fs::remove(r.folder + "/input.key");
-        atomic_write(r.folder + "/" + kPartialKeyFile, keys[k]);
+      fs::create_directories(r.folder);
+      bool resume = false;
+      try {
+        // Nothing in a folder another drycell is writing is touched (its log,
+        // its keys): the folder's lock, held while the keys change and let go
+        // just before drycell takes it.
+        RunFolderLock in_use(r.folder);
+        resume = run_resumable(r.folder, keys[k]);
+        if (!resume) {
+          fs::remove(r.folder + "/input.key");
+          atomic_write(r.folder + "/" + kPartialKeyFile, keys[k]);
+        }
+      } catch (const std::runtime_error& e) {
+        r.exit_code = 2;
+        std::lock_guard<std::mutex> lock(io);
+        std::fprintf(stderr, "validate: %-28s not run: %s\n", r.name.c_str(), e.what());
+        continue;
       }
       r.resumed = resume;
       const std::string cmd = drycell_command(opt, opt.root + "/" + r.case_file, r.folder, 1) +
@@ -129,9 +142,12 @@ void run_cases(std::vector<CaseRun>& runs, const RunnerOptions& opt) {
         // written last, so an interrupted run is never reused.
         atomic_write(r.folder + "/input.key", keys[k]);
         fs::remove(r.folder + "/" + kPartialKeyFile);
-      } else if (resume) {
-        // A continued run that failed (a damaged checkpoint, a full disk)
-        // forgets its key: the next run starts over instead of failing again.
+      } else if (resume || !fs::exists(r.folder + "/checkpoint.bin")) {
+        // A run that failed forgets its key: a continued one (a damaged
+        // checkpoint, a full disk) starts over next time instead of failing
+        // again, and a fresh one that stopped with nothing to continue (bad
+        // input, a folder it could not clear) leaves no key beside the
+        // earlier run's results. One killed with a checkpoint keeps it.
         fs::remove(r.folder + "/" + kPartialKeyFile);
       }
       std::lock_guard<std::mutex> lock(io);

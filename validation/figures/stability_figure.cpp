@@ -73,6 +73,12 @@ static bool inputs_current(const CaseRun& c, const std::string& program) {
   const fs::path key_file = fs::exists(dir / "input.key") ? dir / "input.key" : dir / kPartialKeyFile;
   if (c.case_file.empty() || !fs::exists(key_file) || !fs::exists(c.case_file)) return false;
   try {
+    // A partial key is a run under way: its sweep.csv is its own only if
+    // written after the key (a run refused before it cleared the folder
+    // leaves the earlier sweep beside today's key).
+    if (key_file.filename() == kPartialKeyFile &&
+        fs::last_write_time(dir / "sweep.csv") < fs::last_write_time(key_file))
+      return false;
     std::string key = read_file(key_file.string());
     key = key.substr(0, key.find(" lowest_state"));
     return key == input_key(c.case_file, load_scene(c.case_file).material_file, program);
