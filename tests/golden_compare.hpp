@@ -8,7 +8,8 @@
 // results may differ, so each number is compared to kForeignTolerance of its
 // column's scale (the largest magnitude that column takes in the file: a
 // per-cell force sum near zero by cancellation is judged against the largest
-// one, not against itself), the hash line is skipped, and every text token
+// one, not against itself, and, where the caller says so, against the
+// per-particle column it sums), the hash line is skipped, and every text token
 // must still match exactly. The result says which comparison was made.
 #pragma once
 
@@ -102,8 +103,12 @@ inline bool number(const std::string& w, double& v) {
 using Column = std::pair<std::string, size_t>;
 }  // namespace golden_detail
 
+// `scale_from`: columns whose scale is at least another's - a per-cell sum
+// of forces is a cancellation residue near 0, and its last-bit noise is that
+// of the forces summed (the per-particle column), not of the residue.
 inline GoldenComparison compare_golden(const std::string& file, const std::string& ref, const std::string& now,
-                                       bool same_platform) {
+                                       bool same_platform,
+                                       const std::map<golden_detail::Column, golden_detail::Column>& scale_from = {}) {
   using namespace golden_detail;
   GoldenComparison r;
   r.bitwise = same_platform;
@@ -131,6 +136,7 @@ inline GoldenComparison compare_golden(const std::string& file, const std::strin
     for (size_t k = 1; k < t.size(); ++k)
       if (double v; number(t[k], v)) scale[{t[0], k}] = std::max(scale[{t[0], k}], std::abs(v));
   }
+  for (const auto& [col, from] : scale_from) scale[col] = std::max(scale[col], scale[from]);
   for (size_t i = 0; i < a.size(); ++i) {
     const std::string where = file + ":" + std::to_string(i + 1);
     if (a[i].rfind("hash ", 0) == 0 && b[i].rfind("hash ", 0) == 0) continue;  // every bit: not comparable here

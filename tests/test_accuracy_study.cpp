@@ -2,6 +2,7 @@
 // naming the file, the key and the reason (validation/accuracy/accuracy_study.hpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -127,6 +128,14 @@ TEST(AccuracyStudy, ErrorsAtTheReferencesDriestUsableState) {
   const std::string cost = test::read_text(out / "accuracy_cost.csv");
   // The 4 a side run's A/A0 error at 0.6: (0.7 + 0.1/4) - (0.7 + 0.1/12).
   EXPECT_NE(cost.find(",0.6,0.0166667"), std::string::npos) << cost;
+  // A reference with no state at equilibrium: said so, and every run's row
+  // (its cost) still written, with no errors.
+  auto none = vs;
+  for (auto& st : none[2].run.states) st.equilibrium = false, st.stop_reason = "max_time";
+  accuracy::write_study_tables(spec, none, out.string());
+  EXPECT_NE(test::read_text(out / "accuracy_summary.md").find("reached no state at equilibrium"), std::string::npos);
+  const std::string rows = test::read_text(out / "accuracy_cost.csv");
+  EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 4) << rows;  // header and three runs
   fs::remove_all(out);
 }
 }  // namespace

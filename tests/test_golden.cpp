@@ -82,6 +82,13 @@ std::string describe(const State& s, const std::string& head, const std::string&
   return o.str();
 }
 
+// describe()'s per-cell sums (cell k Z fx fy drho2d dmass mass) judged off
+// the platform against the particles' columns they sum (p i x y fx fy drho2d
+// dmass pressure mass).
+const std::map<test::golden_detail::Column, test::golden_detail::Column> kSumsScale = {
+    {{"cell", 3}, {"p", 4}}, {{"cell", 4}, {"p", 5}}, {{"cell", 5}, {"p", 6}}, {{"cell", 6}, {"p", 7}},
+    {{"cell", 7}, {"p", 9}}};
+
 // Regenerate (with tests/golden/PLATFORM, what they were written on), or
 // compare: bitwise on that platform, to a stated tolerance elsewhere
 // (tests/golden_compare.hpp), and say which.
@@ -97,7 +104,7 @@ void check_golden(const std::string& name, const std::string& now, int threads) 
   ASSERT_TRUE(fs::exists(file)) << file << " missing: regenerate (tests/golden/README.md)";
   ASSERT_TRUE(fs::exists(platform)) << platform << " missing: regenerate (tests/golden/README.md)";
   const std::string written_on = test::read_text(platform), here = test::golden_platform();
-  const auto r = test::compare_golden(file.string(), test::read_text(file), now, written_on == here);
+  const auto r = test::compare_golden(file.string(), test::read_text(file), now, written_on == here, kSumsScale);
   ASSERT_TRUE(r.accepted) << r.message << " at " << threads << " thread(s)"
                           << (r.bitwise ? "" : "\nwritten on:\n" + written_on + "this build:\n" + here);
   if (!r.bitwise) {
@@ -296,6 +303,17 @@ TEST(GoldenCompare, ForeignPlatformTakesTheLastBitsNotAChange) {
   const auto changed = test::compare_golden("f", kSmallGolden, replaced(kSmallGolden, "-3.1e-06", "-3.1000031e-06"), false);
   EXPECT_FALSE(changed.accepted);
   EXPECT_NE(changed.message.find("f:6 field 4"), std::string::npos) << changed.message;
+  // Per-cell sums that are cancellation residues (1e-20 against particle
+  // forces of 1e-5): judged on their own column a last-bit change of the
+  // forces fails them; judged against the forces they sum, it passes, and a
+  // real change of a sum (1e-12) still does not.
+  const std::string sums = "cell 0 1e-20 -2e-20\ncell 1 3e-20 1e-20\np 0 1e-05 -2e-05\np 1 2e-05 1e-05\n";
+  const std::string noisy = replaced(sums, "cell 0 1e-20", "cell 0 1.1e-20");
+  const std::map<test::golden_detail::Column, test::golden_detail::Column> by_force = {{{"cell", 2}, {"p", 2}},
+                                                                                      {{"cell", 3}, {"p", 3}}};
+  EXPECT_FALSE(test::compare_golden("f", sums, noisy, false).accepted);
+  EXPECT_TRUE(test::compare_golden("f", sums, noisy, false, by_force).accepted);
+  EXPECT_FALSE(test::compare_golden("f", sums, replaced(sums, "cell 0 1e-20", "cell 0 1e-12"), false, by_force).accepted);
   // So are a header line, a text field and a line count.
   EXPECT_FALSE(test::compare_golden("f", kSmallGolden, replaced(kSmallGolden, "effect x", "effect y"), false).accepted);
   EXPECT_FALSE(test::compare_golden("f", kSmallGolden, replaced(kSmallGolden, "energy none", "energy 0"), false).accepted);

@@ -176,8 +176,9 @@ TEST(Probe, RunsOnFromACheckpointAndLeavesItAsItWas) {
   EXPECT_EQ(rows, 8 * static_cast<long>(steps.size()));  // one row per cell per sample
   EXPECT_EQ(steps, (std::set<std::string>{"1000", "1100", "1200", "1300"}));
 
-  // A probe the guard stops says so (`drycell probe` exits 1), so its rows are
-  // not read as a healthy state's: here a density band no fluid is inside.
+  // A probe the guard stops says so (ProbeResult.unstable, which `drycell
+  // probe` turns into exit 1), so its rows are not read as a healthy state's:
+  // here a density band no fluid is inside.
   Scene tight = sc;
   tight.run.stab.rho_low = 0.9999, tight.run.stab.rho_high = 1.0001;
   const ProbeResult bad = probe_checkpoint(tight, po);

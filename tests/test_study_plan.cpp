@@ -206,6 +206,8 @@ std::string study_error(const std::string& body) {
 
 TEST(StudyPlan, BadStudiesNameTheKey) {
   EXPECT_EQ(study_error("[porosity]\nlayouts = 2\nlevels = [{ name = \"p_1\", removed = 1 }]\n").rfind("porosity.levels[0].name", 0), 0u);
+  // Not blamed on the generated case file: the study's key.
+  EXPECT_EQ(study_error("[porosity]\nlayouts = 2\nlevels = [{ name = \"20%\", removed = 1 }]\n").rfind("porosity.levels[0].name", 0), 0u);
   EXPECT_EQ(study_error("[porositty]\n").rfind("porositty: unknown key", 0), 0u);
   EXPECT_NE(study_error("[porosity]\nlayouts = 3\nlevels = [{ name = \"two\", removed = 2 }]\n").find("ask for fewer"),
             std::string::npos);

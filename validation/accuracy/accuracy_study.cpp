@@ -229,12 +229,10 @@ std::vector<validation::Figure> write_study_tables(const StudySpec& spec, const 
     for (const auto& s : ref->run.states)
       if (usable(s) && !(s.x_nominal >= xd)) xd = s.x_nominal;
     const auto* rl = ref->run.last();
-    if (!std::isfinite(xd)) {
+    if (!std::isfinite(xd))  // the rows are still written (their costs, NaN errors); no orders or targets
       md << "**" << e.key << "**: the reference (" << ref->run.name << ") reached no state at equilibrium ("
          << rl->stop_reason << " at X/X0 " << rl->x_nominal << "): no errors measured.\n\n";
-      continue;
-    }
-    if (xd != rl->x_nominal)
+    else if (xd != rl->x_nominal)
       md << "**" << e.key << "**: the reference's driest state X/X0 " << rl->x_nominal << " ended by "
          << rl->stop_reason << "; errors are measured at X/X0 " << xd << ", the driest it reached at equilibrium.\n\n";
     // Per run: errors at the driest state; Pareto over (wall time, |error A|).
@@ -271,6 +269,7 @@ std::vector<validation::Figure> write_study_tables(const StudySpec& spec, const 
                << error(v, *ref, m, s.x_nominal) << "\n";
         }
     }
+    if (!std::isfinite(xd)) continue;  // nothing to fit or to meet
     // Observed order: least squares of ln|e| on ln k over the resolution
     // ladder without the reference (whose error is zero by construction).
     md << "### " << e.key << " (`" << e.case_file << "`, reference " << ref->resolution << " a side)\n\n"

@@ -184,9 +184,9 @@ void claim_apple_directions(const CheckInput& in, const Item&, Recorder& rec) {
     std::string m;
     if (!s.dense.empty()) {
       const CaseRun& d = *s.dense[0];
-      const StateRow* last = nullptr;
+      const StateRow *first = nullptr, *last = nullptr;  // change_over's interval
       for (const auto& st : d.states)
-        if (st.equilibrium) last = &st;
+        if (st.equilibrium) last = &st, first = first ? first : &st;
       for (const auto& [q, sign] : want) {
         const Metric& metric = metrics().at(q);
         const double ch = change_over(d, metric, 0, false);
@@ -197,7 +197,7 @@ void claim_apple_directions(const CheckInput& in, const Item&, Recorder& rec) {
           for (const Series& o : all)
             if (&o != &s && !o.dense.empty()) {
               const double och =
-                  value_at(o.dense[0], last->x_nominal, metric) - value_at(o.dense[0], d.states.front().x_nominal, metric);
+                  value_at(o.dense[0], last->x_nominal, metric) - value_at(o.dense[0], first->x_nominal, metric);
               if (std::isfinite(och) && std::isfinite(ch)) res = std::max(res, std::abs(ch - och));
             }
         const Verdict vq = judge(sign * ch, noise_margin(sc, 0, res));

@@ -59,9 +59,9 @@ StudySpec load_study_file(const std::string& path) {
         Section l((*arr)[k].as_table(), path, "porosity.levels[" + std::to_string(k) + "]");
         if (!(*arr)[k].is_table()) p.fail("levels", "each level is a { name = ..., removed = N } table");
         Level lv;
-        lv.name = l.text("name");
-        if (lv.name.empty() || lv.name.find_first_of("_/ \t") != std::string::npos)
-          l.fail("name", "must be a word without '_', '/' or spaces (it is part of run names)");
+        lv.name = l.folder_word("name");  // part of run names, which name folders
+        if (lv.name.find('_') != std::string::npos)
+          l.fail("name", "must be a word without '_' (it is part of run names, split at '_')");
         if (!names.insert(lv.name).second) l.fail("name", "listed twice");
         lv.removed = static_cast<int>(l.integer("removed", std::nullopt, 0));
         lv.layouts = lv.removed == 0 ? 1 : static_cast<int>(l.integer("layouts", layouts));
