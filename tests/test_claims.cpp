@@ -180,7 +180,7 @@ TEST(Claims, TwoResolutionsCompareLikeWithLike) {
   for (const auto& c : run_checks(runs, ref, CheckConfig{}))
     if (c.group == "claim" && c.check.find(src) != std::string::npos && c.subject.find("apple") == 0) {
       measured = c.measured, ++rows;
-      EXPECT_EQ(c.verdict.text(), "INCONCLUSIVE") << c.measured;
+      EXPECT_STREQ(c.verdict.text(), "INCONCLUSIVE") << c.measured;
     }
   EXPECT_EQ(rows, 1);
   EXPECT_NE(measured.find("porous05 0.685 vs dense 0.65 (margin 0.05"), std::string::npos) << measured;
