@@ -135,15 +135,23 @@ TEST(AdaptiveRamp, DriedStateHoldsTheNamedMoisture) {
 // only), so the fluid's density falls with its mass and never comes back.
 // The ramp waits at the floor, then stops the state as a physical limit,
 // naming the cell, its X/X0 and its density.
-TEST(AdaptiveRamp, AWallThatCannotCloseIsAPhysicalLimit) {
+// A coarse cell with no force on its wall: water removal and continuity only.
+State wall_that_cannot_close() {
   State s = make_state(apple(), 4);
   record_fresh_reference(s);
-  Simulation sim(s, {"continuity", "moisture_removal"});
+  return s;
+}
+const std::vector<std::string> kRemovalOnly = {"continuity", "moisture_removal"};
+RunControl fixed_step_control() {
   RunControl rc;
   rc.dt = 1e-8;
   rc.max_steps = 100000;
-  const DryingControl d = adaptive_ramp(2e-5, 0.95, 1e-5);
-  const StateResult r = run_state(sim, 1.0, 0.6, d, rc, nullptr, nullptr);
+  return rc;
+}
+
+TEST(AdaptiveRamp, AWallThatCannotCloseIsAPhysicalLimit) {
+  Simulation sim(wall_that_cannot_close(), kRemovalOnly);
+  const StateResult r = run_state(sim, 1.0, 0.6, adaptive_ramp(2e-5, 0.95, 1e-5), fixed_step_control(), nullptr, nullptr);
   EXPECT_FALSE(r.equilibrium);
   EXPECT_EQ(r.stop_reason, "physical_limit");
   EXPECT_FALSE(r.diag.unstable);
@@ -165,12 +173,9 @@ TEST(AdaptiveRamp, AWallThatCannotCloseIsAPhysicalLimit) {
 // step 0: with the density band's floor at 0.96, above the ramp's 0.95 floor
 // it waits at, only the check at the stop can see the state leave the band.
 TEST(AdaptiveRamp, APhysicalLimitIsGuardedBeforeItIsWritten) {
-  State s = make_state(apple(), 4);
-  record_fresh_reference(s);
-  Simulation sim(s, {"continuity", "moisture_removal"});
-  RunControl rc;
-  rc.dt = 1e-8;
-  rc.max_steps = 100000;
+  const State s = wall_that_cannot_close();
+  Simulation sim(s, kRemovalOnly);
+  RunControl rc = fixed_step_control();
   rc.check_interval = 1000000;
   rc.stab.rho_low = 0.96;
   const StateResult r = run_state(sim, 1.0, 0.6, adaptive_ramp(2e-5, 0.95, 1e-5), rc, nullptr, nullptr);
@@ -178,7 +183,7 @@ TEST(AdaptiveRamp, APhysicalLimitIsGuardedBeforeItIsWritten) {
   EXPECT_EQ(r.diag.check, "density_band") << r.diag.message;
   // The band at its default (0.8) lets the same state stop as the physical limit.
   rc.stab = StabilityLimits{};
-  Simulation again(s, {"continuity", "moisture_removal"});
+  Simulation again(s, kRemovalOnly);
   EXPECT_EQ(run_state(again, 1.0, 0.6, adaptive_ramp(2e-5, 0.95, 1e-5), rc, nullptr, nullptr).stop_reason,
             "physical_limit");
 }

@@ -5,6 +5,7 @@
 // is INCONCLUSIVE. X/X0 is nominal here and held by the cells under
 // prescribed moisture (the moisture check says whether it is).
 #include <algorithm>
+#include <functional>
 #include <cmath>
 
 #include "case_set.hpp"
@@ -31,14 +32,20 @@ std::vector<const Series*> porous_series(const std::vector<Series>& all) {
 std::string of(size_t judged, const Series& s, const std::string& subject) {
   return judged > 1 ? subject + " (" + s.resolution + ")" : subject;
 }
+// Runs a pore claim on each series it judges: f(series, every series of the
+// material, the row's subject from its text).
+using Subject = std::function<std::string(const std::string&)>;
+void each_porous_series(const CheckInput& in, const std::string& material,
+                        const std::function<void(const Series&, const std::vector<Series>&, const Subject&)>& f) {
+  const auto all = series_by_resolution(in.judged, material);
+  const auto judged = porous_series(all);
+  for (const Series* s : judged) f(*s, all, [&](const std::string& text) { return of(judged.size(), *s, text); });
+}
 }  // namespace
 
 // Claim 1: every porous tissue keeps more area than the dense one.
 void claim_porous_keeps_area(const CheckInput& in, const Item& it, Recorder& rec) {
-  const auto all = series_by_resolution(in.judged, it.material);
-  const auto judged = porous_series(all);
-  for (const Series* sp : judged) {
-    const Series& s = *sp;
+  each_porous_series(in, it.material, [&](const Series& s, const std::vector<Series>&, const Subject& subject) {
     std::vector<Verdict> v;
     std::string m;
     if (s.dried() && !s.dense.empty())
@@ -47,17 +54,14 @@ void claim_porous_keeps_area(const CheckInput& in, const Item& it, Recorder& rec
         v.push_back(cmp.verdict);
         m += (m.empty() ? "" : "; ") + cmp.text;
       }
-    rec.add("claim", claim_text(in.ref, 1), of(judged.size(), s, it.material + " tissues " + s.at()), combine(v), m.empty() ? "-" : m,
+    rec.add("claim", claim_text(in.ref, 1), subject(it.material + " tissues " + s.at()), combine(v), m.empty() ? "-" : m,
             "every porous A/A0 > dense", kMarginText, "paper conclusion 1");
-  }
+  });
 }
 
 // Claim 2: every pore shrinks (pore A/A0 below 1 beyond its scatter).
 void claim_pores_shrink(const CheckInput& in, const Item& it, Recorder& rec) {
-  const auto all = series_by_resolution(in.judged, it.material);
-  const auto judged = porous_series(all);
-  for (const Series* sp : judged) {
-    const Series& s = *sp;
+  each_porous_series(in, it.material, [&](const Series& s, const std::vector<Series>&, const Subject& subject) {
     std::vector<Verdict> v;
     std::string m;
     if (s.dried())
@@ -67,33 +71,27 @@ void claim_pores_shrink(const CheckInput& in, const Item& it, Recorder& rec) {
         v.push_back(judge(1.0 - val, mg));
         m += (m.empty() ? "" : "; ") + c->variant + " " + fmt(val, 4) + " (margin " + fmt(mg.value, 2) + ")";
       }
-    rec.add("claim", claim_text(in.ref, 2), of(judged.size(), s, it.material + " porous tissues " + s.at()), combine(v), m.empty() ? "-" : m,
+    rec.add("claim", claim_text(in.ref, 2), subject(it.material + " porous tissues " + s.at()), combine(v), m.empty() ? "-" : m,
             "pore A/A0 < 1", kMarginText, "paper conclusion 2");
-  }
+  });
 }
 
 // Claim 3: pores of the most porous tissue shrink less than those of the least.
 void claim_pores_of_porous_shrink_less(const CheckInput& in, const Item& it, Recorder& rec) {
-  const auto all = series_by_resolution(in.judged, it.material);
-  const auto judged = porous_series(all);
-  for (const Series* sp : judged) {
-    const Series& s = *sp;
+  each_porous_series(in, it.material, [&](const Series& s, const std::vector<Series>&, const Subject& subject) {
     const bool app = s.dried() && s.lo && s.hi && s.lo != s.hi;
     const Comparison cmp =
         app ? exceeds(in.judged, s.hi, s.lo, s.x, pore, "pore A/A0") : Comparison{Verdict::NotApplicable, "-", 0};
-    rec.add("claim", claim_text(in.ref, 3), of(judged.size(), s, it.material + " " + s.at()), cmp.verdict, cmp.text,
+    rec.add("claim", claim_text(in.ref, 3), subject(it.material + " " + s.at()), cmp.verdict, cmp.text,
             "pore A/A0 higher at higher porosity", kMarginText, "paper conclusion 3");
-  }
+  });
 }
 
 // Claim 5: porosity falls, fastest in the least porous tissue. Porosity is
 // one number a tissue; its scatter is taken as the pore-area scatter
 // relative to the mean pore area.
 void claim_porosity_falls(const CheckInput& in, const Item& it, Recorder& rec) {
-  const auto all = series_by_resolution(in.judged, it.material);
-  const auto judged = porous_series(all);
-  for (const Series* sp : judged) {
-    const Series& s = *sp;
+  each_porous_series(in, it.material, [&](const Series& s, const std::vector<Series>&, const Subject& subject) {
     const double x = s.x;
     std::vector<Verdict> v;
     std::string m;
@@ -113,9 +111,9 @@ void claim_porosity_falls(const CheckInput& in, const Item& it, Recorder& rec) {
       v.push_back(judge(d, mg));
       m += "; " + s.hi->variant + " - " + s.lo->variant + " " + fmt(d, 2) + " (margin " + fmt(mg.value, 2) + ")";
     }
-    rec.add("claim", claim_text(in.ref, 5), of(judged.size(), s, it.material + " " + s.at()), combine(v), m.empty() ? "-" : m,
+    rec.add("claim", claim_text(in.ref, 5), subject(it.material + " " + s.at()), combine(v), m.empty() ? "-" : m,
             "porosity/porosity0 < 1, lowest for the least porous", kMarginText, "paper conclusion 5");
-  }
+  });
 }
 
 // Claim 7: the perimeter hardly depends on porosity (spread below 2 points).
@@ -129,10 +127,7 @@ void claim_perimeter_independent(const CheckInput& in, const Item& it, Recorder&
       if (const double v = value_at(c, x, P); std::isfinite(v)) pmin = std::min(pmin, v), pmax = std::max(pmax, v), ++n;
     return n >= 2 ? pmax - pmin : NAN;
   };
-  const auto all = series_by_resolution(in.judged, it.material);
-  const auto judged = porous_series(all);
-  for (const Series* sp : judged) {
-    const Series& s = *sp;
+  each_porous_series(in, it.material, [&](const Series& s, const std::vector<Series>& all, const Subject& subject) {
     double pmin = 1e9, pmax = -1e9, worst_scatter = 0;
     for (const auto* c : s.both) {
       const double v = value_at(c, s.x, P);
@@ -143,7 +138,7 @@ void claim_perimeter_independent(const CheckInput& in, const Item& it, Recorder&
     const bool app = s.both.size() >= 2 && s.dried() && pmax >= pmin;
     const Margin mg = noise_margin(worst_scatter, worst_scatter, app ? series_spread(all, s, spread_of) : 0);
     const double spread = pmax - pmin;
-    rec.add("claim", claim_text(in.ref, 7), of(judged.size(), s, it.material + " tissues " + s.at()),
+    rec.add("claim", claim_text(in.ref, 7), subject(it.material + " tissues " + s.at()),
             app ? judge(in.cfg.perimeter_spread - spread, mg) : Verdict::NotApplicable,
             app ? "P/P0 spread " + fmt(spread) + " (" + fmt(pmin) + " to " + fmt(pmax) + "; margin " + fmt(mg.value, 2) +
                       ")"
@@ -151,7 +146,7 @@ void claim_perimeter_independent(const CheckInput& in, const Item& it, Recorder&
             "spread across porosities below " + fmt(in.cfg.perimeter_spread), kMarginText,
             "'hardly affected': 2 points, small against the ~15 % perimeter drop expected at X/X0=0.3",
             app ? spread : NAN);
-  }
+  });
 }
 
 // Claim 4: grape shrinks more than apple, case design by case design.
