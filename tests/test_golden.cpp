@@ -321,11 +321,23 @@ TEST(GoldenCompare, ForeignPlatformTakesTheLastBitsNotAChange) {
 }
 
 TEST(GoldenCompare, ThisBuildIsThePlatformTheFilesWereWrittenOn) {
-  // Not an assertion that every machine is the reference: it records which
-  // comparison the golden tests make here, so a report of a foreign-platform
-  // run says so.
+  // Which comparison the golden tests make here (recorded, and SKIPPED with
+  // both platforms named on a foreign one). What must hold everywhere: the
+  // file names every item this build describes, in its order (a PLATFORM of
+  // another format would make every machine foreign), and the libm probe is
+  // a function of the machine, the same on a second call.
   const fs::path platform = golden_dir() / "PLATFORM";
   ASSERT_TRUE(fs::exists(platform));
+  auto keys = [](const std::string& text) {
+    std::vector<std::string> k;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) k.push_back(line.substr(0, line.find(' ')));
+    return k;
+  };
+  EXPECT_EQ(keys(test::read_text(platform)), keys(test::golden_platform()));
+  EXPECT_EQ(keys(test::golden_platform()),
+            (std::vector<std::string>{"compiler", "libc", "eigen", "arch", "cpu_fma", "libm_probe"}));
+  EXPECT_EQ(test::libm_probe(), test::libm_probe());
   const bool same = test::read_text(platform) == test::golden_platform();
   ::testing::Test::RecordProperty("golden_platform", same ? "reference (bitwise)" : "foreign (tolerance)");
   if (!same) GTEST_SKIP() << "written on:\n" << test::read_text(platform) << "this build:\n" << test::golden_platform();
