@@ -170,10 +170,4 @@ double series_spread(const std::vector<Series>& all, const Series& s,
   return spread;
 }
 
-const CaseRun* counterpart(const Series& o, const CaseRun& c) {
-  for (const auto* r : o.both)
-    if (same_design(*r, c)) return r;
-  return nullptr;
-}
-
 }  // namespace drycell::validation::measures

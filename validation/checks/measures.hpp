@@ -72,7 +72,5 @@ std::vector<Series> series_by_resolution(const std::vector<CaseRun>& runs, const
 // finite, 0 if none.
 double series_spread(const std::vector<Series>& all, const Series& s,
                      const std::function<double(const Series&, double)>& q);
-// The case of series o with c's design (its counterpart at o's resolution).
-const CaseRun* counterpart(const Series& o, const CaseRun& c);
 
 }  // namespace drycell::validation::measures

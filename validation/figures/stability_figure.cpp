@@ -64,11 +64,9 @@ std::optional<CaseRun> read_folder(const fs::path& dir) {
   }
 }
 
-}  // namespace
-
 // Whether a folder's key is today's key of its inputs (the key's text up to
 // " lowest_state", which the profile adds).
-static bool inputs_current(const CaseRun& c, const std::string& program) {
+bool inputs_current(const CaseRun& c, const std::string& program) {
   const fs::path dir(c.folder);
   const fs::path key_file = fs::exists(dir / "input.key") ? dir / "input.key" : dir / kPartialKeyFile;
   if (c.case_file.empty() || !fs::exists(key_file) || !fs::exists(c.case_file)) return false;
@@ -86,6 +84,8 @@ static bool inputs_current(const CaseRun& c, const std::string& program) {
     return false;
   }
 }
+
+}  // namespace
 
 std::vector<std::pair<CaseRun, std::string>> stability_runs(const std::vector<CaseRun>& runs, const std::string& root,
                                                             const std::string& profile, const std::string& program) {
