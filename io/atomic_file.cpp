@@ -45,6 +45,17 @@ void atomic_write(const std::string& path, const std::string& content) {
     std::filesystem::remove(tmp);
     throw std::runtime_error(path + ": rename failed: " + ec.message());
   }
+  // The rename lives in the folder's entries: sync them too, or a crash soon
+  // after can bring back the old file (or none) beside a synced new one. A
+  // file system that cannot sync a directory (EINVAL) has nothing to lose.
+  std::string dir = std::filesystem::path(path).parent_path().string();
+  if (dir.empty()) dir = ".";
+  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd < 0) throw std::runtime_error(path + ": written, but its folder cannot be opened to sync: " + std::strerror(errno));
+  const bool synced = ::fsync(dfd) == 0 || errno == EINVAL;
+  const int err = errno;
+  ::close(dfd);
+  if (!synced) throw std::runtime_error(path + ": written, but its folder's entry did not sync: " + std::strerror(err));
 }
 
 std::string read_file(const std::string& path) {

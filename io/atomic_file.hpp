@@ -1,6 +1,7 @@
 #pragma once
 // Results are written to a temporary file in the same folder and renamed into
-// place, so a crash never leaves half a result and never clobbers a good one.
+// place (file and folder entry synced), so a crash never leaves half a result
+// and never clobbers a good one.
 // Whole files are read back the same way everywhere (read_file).
 #include <cstdint>
 #include <string>

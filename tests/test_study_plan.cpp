@@ -12,6 +12,7 @@
 
 #include "helpers.hpp"
 #include "io/atomic_file.hpp"
+#include "io/run_folder.hpp"
 #include "validation/study/layouts.hpp"
 #include "validation/study/plan.hpp"
 #include "validation/study/slurm.hpp"
@@ -257,7 +258,9 @@ TEST(StudyEngine, SlurmResourcesFromCaseSize) {
 // The array task's script (task.sh) without Slurm: a task killed at its time
 // limit (checkpoint and key left) is continued with --resume in its folder; a
 // folder of another key, or whose continued run failed, starts over; a stale
-// exit code never outlives the task that wrote it.
+// exit code never outlives the task that wrote it. Starting over deletes
+// nothing but the task's keys (drycell clears its own results under the
+// folder's lock), and a folder another drycell holds is not touched.
 TEST(StudyEngine, TaskScriptContinuesAKilledTaskAndStartsOverOtherwise) {
   const fs::path dir = test::fresh_temp_dir("drycell_task_script");
   fs::create_directories(dir);
@@ -311,12 +314,27 @@ TEST(StudyEngine, TaskScriptContinuesAKilledTaskAndStartsOverOtherwise) {
   EXPECT_EQ(text(folder / "exit_code"), "3\n");
   EXPECT_EQ(task(0), 0);  // ... and the next attempt starts over
   EXPECT_EQ(last_call().find("--resume"), std::string::npos) << last_call();
-  EXPECT_FALSE(fs::exists(folder / "kept.txt"));
+  EXPECT_TRUE(fs::exists(folder / "kept.txt"));  // not drycell's: the script deletes nothing of it
 
   killed("another key");
-  EXPECT_EQ(task(0), 0);  // started with other inputs: starts over
+  EXPECT_EQ(task(7), 7);  // started with other inputs: starts over, the old key and exit code gone first
   EXPECT_EQ(last_call().find("--resume"), std::string::npos) << last_call();
-  EXPECT_FALSE(fs::exists(folder / "kept.txt"));
+  EXPECT_EQ(text(folder / "exit_code"), "7\n");
+  EXPECT_FALSE(fs::exists(folder / "input.key"));
+  EXPECT_TRUE(fs::exists(folder / "input.key.partial"));  // a checkpoint is there: kept to be continued
+
+  {  // another drycell writes to the folder: the task leaves everything as it was
+    const RunFolderLock held(folder.string());
+    const std::string calls_before = text(calls);
+    EXPECT_EQ(task(0), 2);
+    EXPECT_EQ(text(calls), calls_before);
+    EXPECT_EQ(text(folder / "exit_code"), "7\n");
+    EXPECT_EQ(text(folder / "input.key.partial"), key);
+  }
+  fs::remove(folder / "checkpoint.bin");
+  EXPECT_EQ(task(4), 4);  // a fresh run failed with nothing to continue: it forgets its key
+  EXPECT_FALSE(fs::exists(folder / "input.key.partial"));
+  EXPECT_FALSE(fs::exists(folder / "input.key"));
   fs::remove_all(dir);
 }
 

@@ -44,16 +44,35 @@ IFS=$'\t' read -r folder key cmd <<<"$line"
 # continues it (same key, same result bit for bit); anything else starts over.
 # A continued run that fails (a damaged checkpoint, a full disk) forgets its
 # key, so the submission after it starts over instead of failing again.
+# Nothing is deleted here but the task's own keys: a fresh drycell run clears
+# its earlier results itself, under the folder's lock, so a folder name gone
+# wrong cannot empty anything else. The keys change under that same lock
+# (flock on .lock, as drycell takes it), let go just before drycell takes it;
+# a folder another drycell is writing is left alone.
+mkdir -p "$folder" || exit 3
+exec 9>>"$folder/.lock"
+if ! flock -n 9; then
+  echo "task.sh: $folder: cannot take the folder's lock (another drycell run writing to it?)" >&2
+  exit 2
+fi
+resume=0
 if [ -f "$folder/checkpoint.bin" ] && [ "$(cat "$folder/input.key.partial" 2>/dev/null)" = "$key" ]; then
+  resume=1
   rm -f "$folder/exit_code"
+else
+  rm -f "$folder/input.key" "$folder/exit_code"
+  printf '%s' "$key" >"$folder/input.key.partial"
+fi
+exec 9>&-
+if [ "$resume" = 1 ]; then
   bash -c "$cmd --resume" >>"$folder/log.txt" 2>&1
   rc=$?
   [ "$rc" -le 1 ] || rm -f "$folder/input.key.partial"
 else
-  rm -rf "$folder" && mkdir -p "$folder" || exit 3
-  printf '%s' "$key" >"$folder/input.key.partial"
   bash -c "$cmd" >"$folder/log.txt" 2>&1
   rc=$?
+  # A fresh run that failed with no checkpoint to continue forgets its key.
+  [ "$rc" -le 1 ] || [ -f "$folder/checkpoint.bin" ] || rm -f "$folder/input.key.partial"
 fi
 echo "$rc" >"$folder/exit_code"
 # 0: every state reached equilibrium; 1: one did not (results are written and
