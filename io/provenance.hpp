@@ -6,8 +6,12 @@
 
 namespace drycell {
 
-// `git describe --always --dirty --abbrev=12` at build time; a dirty tree's
-// is followed by "+" and a hash of its edits (cmake/git_revision.cmake).
+// The last commit of the code drycell is built from (app, driver, io, model,
+// cmake, CMakeLists.txt; 12 hex digits) at build time, "-dirty+" and a hash
+// of the uncommitted edits to that code if any (cmake/git_revision.cmake): a
+// commit elsewhere (docs, tests, validation) leaves it, the program's bytes,
+// its checkpoints and cached results as they were. The checkout's HEAD is
+// validation/head_revision.hpp's.
 std::string git_revision();
 // Compiler, build type and C++ flags of this build (results depend on them:
 // tests/golden/README.md).

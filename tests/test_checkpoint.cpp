@@ -231,5 +231,30 @@ TEST(Checkpoint, AnotherProgramsCheckpointIsRefused) {
   fs::remove_all(root);
 }
 
+// The program's revision is its code's last commit, not the checkout's: a
+// commit of docs or tests leaves drycell's bytes, checkpoints and cached
+// results current (cmake/git_revision.cmake); uncommitted edits to that code
+// are named. Checked against git itself where the source is a git checkout.
+TEST(Provenance, TheRevisionIsTheLastCommitOfTheProgramsCode) {
+  const std::string src = DRYCELL_SOURCE_DIR;
+  auto git = [&](const std::string& args) {
+    std::string out;
+    if (FILE* p = popen(("git -C '" + src + "' " + args + " 2>/dev/null").c_str(), "r")) {
+      char buf[256];
+      while (fgets(buf, sizeof buf, p)) out += buf;
+      pclose(p);
+    }
+    while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
+    return out;
+  };
+  const std::string code = "app driver io model cmake CMakeLists.txt";
+  const std::string last = git("log -1 --format=%H -- " + code);
+  if (last.size() < 12) GTEST_SKIP() << "the source is not a git checkout";
+  const std::string rev = git_revision();
+  EXPECT_EQ(rev.substr(0, 12), last.substr(0, 12)) << rev;
+  const bool edited = !git("status --porcelain -- " + code).empty();
+  EXPECT_EQ(rev.find("-dirty+") != std::string::npos, edited) << rev;
+}
+
 }  // namespace
 }  // namespace drycell

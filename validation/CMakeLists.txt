@@ -1,10 +1,11 @@
 add_library(drycell_validation STATIC results.cpp reference.cpp checks.cpp runner.cpp profile.cpp report_data.cpp report_pages.cpp
-  readings.cpp settling.cpp calibration_table.cpp
+  readings.cpp settling.cpp calibration_table.cpp head_revision.cpp
   checks/verdict.cpp checks/case_set.cpp checks/measures.cpp checks/units.cpp checks/health.cpp checks/literature.cpp
   checks/claims.cpp
   figures/figure_data.cpp figures/series.cpp figures/metrics_figure.cpp figures/sweep_figures.cpp
   figures/stability_figure.cpp figures/tissue_picture.cpp figures/report_figures.cpp figures/text_layout.cpp)
-target_include_directories(drycell_validation PUBLIC ${CMAKE_SOURCE_DIR})
+target_include_directories(drycell_validation PUBLIC ${CMAKE_SOURCE_DIR} PRIVATE ${CMAKE_BINARY_DIR}/generated)
+add_dependencies(drycell_validation drycell_git_revision)  # validation/head_revision.cpp's header
 find_package(Threads REQUIRED)
 target_link_libraries(drycell_validation PUBLIC drycell_io Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
 # The accuracy-cost study (always built: make validate draws its figure): study

@@ -12,6 +12,7 @@
 #include "io/atomic_file.hpp"
 #include "validation/settling.hpp"
 #include "io/provenance.hpp"
+#include "validation/head_revision.hpp"
 #include "io/run_folder.hpp"
 #include "figures/report_figures.hpp"
 #include "calibration_table.hpp"
@@ -81,6 +82,13 @@ std::string utc_now() {
   return date;
 }
 
+// The checkout (checks, figures) and, if older, the drycell code's own revision.
+std::string made_by() {
+  const std::string head = head_revision(), code = git_revision();
+  if (head.rfind(code, 0) == 0) return "git revision " + head;
+  return "git revision " + head + " (the drycell program's code: " + code + ")";
+}
+
 // Page 1's line about the runs.
 std::string runs_line(const std::vector<CaseRun>& runs) {
   double wall = 0;
@@ -103,7 +111,7 @@ std::string summary_md(const std::vector<CaseRun>& runs, const std::vector<Check
     else ++na;
   }
   o << "# DryCell validation: profile `" << opt.profile << "`\n\n" << opt.description << "\n\n";
-  o << "Made " << utc_now() << " by git revision " << git_revision() << " in " << std::fixed << std::setprecision(0)
+  o << "Made " << utc_now() << " by " << made_by() << " in " << std::fixed << std::setprecision(0)
     << opt.wall_time << " s. Figures: `validation.pdf` and the PNGs beside this file.\n\n";
   o << "**Verdict: " << (req_fail ? "FAIL" : "PASS") << "** - " << pass << " PASS, " << fail << " FAIL (" << req_fail
     << " of them required), " << inc << " INCONCLUSIVE (a difference within the runs' own noise), " << na
@@ -302,7 +310,7 @@ PagesInput pages_input(const std::vector<CaseRun>& runs, const std::vector<Check
   PagesInput in;
   in.root = opt.root, in.out_dir = opt.out_dir, in.data_dir = opt.out_dir + "/data";
   in.profile = opt.profile, in.description = opt.description, in.runs_line = runs_line(runs);
-  in.made = utc_now() + " by git revision " + git_revision();
+  in.made = utc_now() + " by " + made_by();
   in.groups = group_verdicts(checks);
   std::istringstream f(findings);
   for (std::string l; std::getline(f, l);) in.findings.push_back(l);
