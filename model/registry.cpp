@@ -64,6 +64,10 @@ const std::vector<EffectInfo>& effect_registry() {
        {"k_pectin"}},
       {"cell_cell_repulsion", {}, "LJ repulsion between walls of different cells (A.22)", make_cell_cell_repulsion,
        G::Tissue, F::Pair, E, {"f0_rc", "lj_calibration", "Tp"}},
+      {"cell_cell_repulsion_segment", {},
+       "the same repulsion against the nearest point of each neighbour's wall line, so walls spaced wider than T_p "
+       "cannot interlock; not in the paper (D35); excludes `cell_cell_repulsion`",
+       make_cell_cell_repulsion_segment, G::Tissue, F::Pair, E, {"f0_rc", "lj_calibration", "Tp"}},
       {"relaxation_damping", {}, "drag -m v / tau towards rest, not in the paper (D13)", make_relaxation_damping,
        G::Numerics, F::Particle, !E, {"relaxation_time"}},
   };
@@ -150,6 +154,9 @@ std::string check_effect_list(const std::vector<std::string>& names, std::string
   if (seen.count("smoothing_length") && seen.count("smoothing_length_fluid_spacing"))
     return bad("smoothing_length_fluid_spacing",
                "effects 'smoothing_length' and 'smoothing_length_fluid_spacing' are two laws for h; list one");
+  if (seen.count("cell_cell_repulsion") && seen.count("cell_cell_repulsion_segment"))
+    return bad("cell_cell_repulsion_segment",
+               "effects 'cell_cell_repulsion' and 'cell_cell_repulsion_segment' are two laws for the cell-cell contact; list one");
   return "";
 }
 

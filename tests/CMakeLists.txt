@@ -29,6 +29,7 @@ add_executable(drycell_tests
   test_cli.cpp
   test_probe.cpp
   test_fluid_spacing.cpp
+  test_cell_contact.cpp
   test_readings.cpp
   test_settling.cpp
   test_study_stats.cpp

@@ -196,7 +196,7 @@ inline Scenario scenario(const std::string& effect, std::uint64_t seed) {
   if (effect == "wall_wall_repulsion") {
     make_slot(s, 0, 0.8 * x0);
     perturb(s, seed, 0.05 * x0, 0.01);
-  } else if (effect == "cell_cell_repulsion") {
+  } else if (effect == "cell_cell_repulsion" || effect == "cell_cell_repulsion_segment") {
     // Cell 2 (upper row) pushed down: its walls come 0.3 Tp closer to cells 0
     // and 1 along the shared-edge normals (sin 60 * 0.35 Tp).
     shift_cell(s, 2, Eigen::Vector2d(0.0, -0.35 * s.mat.Tp));

@@ -5,6 +5,7 @@
 // checkpointed state on without touching the run folder.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -88,7 +89,10 @@ class PowerIsMinusEnergyRate : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(PowerIsMinusEnergyRate, AlongTheVelocities) {
   const std::string name = GetParam();
-  const Scene sc = mini_dense();
+  Scene sc = mini_dense();
+  // The other law for the cell-cell contact (D35) runs in the place of A.22's.
+  if (name == "cell_cell_repulsion_segment")
+    std::replace(sc.effects_dried.begin(), sc.effects_dried.end(), std::string("cell_cell_repulsion"), name);
   Simulation sim = moving_tissue(sc);
   const EffectPower pw = effect_power(sim, sc.effects_dried, 1e-9);
   const auto at = std::find(pw.effects.begin(), pw.effects.end(), name);

@@ -79,7 +79,7 @@ TEST(Registry, DocTableIsTheRegistry) {
 
 // Groups and force kinds as the benchmarks and property tests use them.
 TEST(Registry, GroupsHoldTheirEffects) {
-  EXPECT_EQ(effects_in(EffectGroup::Tissue), (std::vector<std::string>{"pectin", "cell_cell_repulsion"}));
+  EXPECT_EQ(effects_in(EffectGroup::Tissue), (std::vector<std::string>{"pectin", "cell_cell_repulsion", "cell_cell_repulsion_segment"}));
   std::set<std::string> seen;
   for (auto g : {EffectGroup::Fluid, EffectGroup::Wall, EffectGroup::Geometry, EffectGroup::Drying,
                  EffectGroup::Tissue, EffectGroup::Numerics})

@@ -9,7 +9,13 @@ For every dried state of a run folder (against its fresh state_1.00):
   side is longer than its chord;
 - chord: that corner-to-corner distance over its fresh value;
 - wall to fluid: each wall particle's distance to its own cell's nearest
-  fluid particle, in set-up spacings x0, at the corners and along the sides.
+  fluid particle, in set-up spacings x0, at the corners and along the sides;
+- double-wall gap: each shared-side wall particle's distance to the
+  neighbour's wall line (its polyline, not its particles) over T_p, median
+  and 5th percentile: below 1 the two walls interlock (slid by half a
+  spacing, docs/stability.md, D35);
+- cells' share: the cells' wall-polygon areas over the tissue's outline area
+  (summary.json), the rest being the pectin band and the junctions.
 
 Usage: python3 tools/wall_shape.py RUN_FOLDER [RUN_FOLDER ...]
 The wall particles per side are read from the run's summary.json. The corners
@@ -76,6 +82,48 @@ def shared_sides(walls0, k, tp):
     return out
 
 
+def segment_distance(p, a, b):
+    ax, ay = b[0] - a[0], b[1] - a[1]
+    L2 = ax * ax + ay * ay
+    t = 0.0 if L2 == 0 else max(0.0, min(1.0, ((p[0] - a[0]) * ax + (p[1] - a[1]) * ay) / L2))
+    return math.dist(p, (a[0] + t * ax, a[1] + t * ay))
+
+
+def double_wall_gaps(walls, k, shared, tp):
+    """Shared-side wall particles' distances to the nearest other cell's wall line, over tp."""
+    pts = [(p, (c, i)) for c, w in walls.items() for i, p in enumerate(w)]
+    g = grid(pts, 3 * tp)
+    out = []
+    for c, wc in walls.items():
+        for i, p in enumerate(wc):
+            if i % k == 0 or not shared[(c, (i // k) % 6)]:
+                continue  # corners belong to two sides
+            gx, gy = int(p[0] // (3 * tp)), int(p[1] // (3 * tp))
+            best = math.inf
+            for a in (-1, 0, 1):
+                for b in (-1, 0, 1):
+                    for j in g.get((gx + a, gy + b), []):
+                        oc, oi = pts[j][1]
+                        if oc == c:
+                            continue
+                        ow = walls[oc]
+                        best = min(best, segment_distance(p, ow[oi], ow[(oi + 1) % len(ow)]) / tp)
+            if math.isfinite(best):
+                out.append(best)
+    return sorted(out)
+
+
+def cells_share(state):
+    summary = json.loads((state / "summary.json").read_text())
+    outline = (summary.get("tissue") or {}).get("tissue_area_m2")
+    cells = state / "cells.csv"
+    if not outline or not cells.exists():
+        return None
+    rows = cells.read_text().split("\n")
+    col = rows[0].split(",").index("A_m2")
+    return sum(float(r.split(",")[col]) for r in rows[1:] if r) / outline
+
+
 def describe(run):
     k = per_side(run)
     walls0, _ = read_xyz(run / "state_1.00" / "final.xyz")
@@ -108,9 +156,17 @@ def describe(run):
         def mean(v):
             return f"{statistics.mean(v):.4f}" if v else "-"
 
-        rows.append(f"{state.name[6:]}: tortuosity shared {mean(tort[True])} ({len(tort[True])} sides), "
-                    f"free {mean(tort[False])} ({len(tort[False])}); chord/chord0 {mean(chord)}; "
-                    f"wall to fluid {mean(corner)} x0 at corners, {mean(side)} along sides")
+        line = (f"{state.name[6:]}: tortuosity shared {mean(tort[True])} ({len(tort[True])} sides), "
+                f"free {mean(tort[False])} ({len(tort[False])}); chord/chord0 {mean(chord)}; "
+                f"wall to fluid {mean(corner)} x0 at corners, {mean(side)} along sides")
+        gaps = double_wall_gaps(walls, k, shared, T_P)
+        if gaps:
+            line += (f"; double-wall gap {gaps[len(gaps) // 2]:.3f} T_p median, "
+                     f"{gaps[int(0.05 * (len(gaps) - 1))]:.3f} 5th percentile")
+        share = cells_share(state)
+        if share is not None and tort[True]:
+            line += f"; cells' share {share:.4f}"
+        rows.append(line)
     print(f"{run} ({k} a side)")
     for r in rows:
         print("  " + r)

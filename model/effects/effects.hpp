@@ -27,5 +27,6 @@ std::unique_ptr<Effect> make_smoothing_length();
 std::unique_ptr<Effect> make_smoothing_length_fluid_spacing();
 std::unique_ptr<Effect> make_pectin();
 std::unique_ptr<Effect> make_cell_cell_repulsion();
+std::unique_ptr<Effect> make_cell_cell_repulsion_segment();
 std::unique_ptr<Effect> make_relaxation_damping();
 }  // namespace drycell::effects
