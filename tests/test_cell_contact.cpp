@@ -71,6 +71,7 @@ TEST(CellContact, TheWallLineHoldsSlidWallsApart) {
   const double seg = push_on_cell_1(nested.s, nested.n, "cell_cell_repulsion_segment");
   const double ref = push_on_cell_1(facing.s, facing.n, "cell_cell_repulsion");
   ASSERT_GT(ref, 0.0) << "facing walls at that gap repel";
+  RecordProperty("wall_line_over_facing_pairs", test::sci(seg / ref));
   // The same law at the same wall-line gap; the side's ends differ (a slid
   // corner touches the neighbour's next side), hence not to the bit.
   EXPECT_NEAR(seg / ref, 1.0, 0.25) << "wall-line contact " << seg << " N, facing pairs " << ref << " N";
