@@ -1,10 +1,11 @@
 // Cell-cell LJ repulsion against the neighbour's wall line (not in the paper;
 // decision D35). Eq. A.22's law (f0_rc, r0 = T_p) acts between a wall
 // particle and the nearest point of each other cell's wall polyline, not its
-// particles, half from each side: walls spaced wider than T_p cannot interlock. With particle
-// pairs (`cell_cell_repulsion`) two walls slid by half a spacing s close to
-// sqrt(T_p^2 - s^2/4) at no contact or pectin cost (the tilted bond keeps its
-// length T_p): 0.6 T_p at 6 wall particles a side (docs/stability.md).
+// particles, half from each side: walls spaced wider than T_p cannot
+// interlock. With particle pairs (`cell_cell_repulsion`) two walls slid by
+// half a spacing s close to sqrt(T_p^2 - s^2/4) at no contact or pectin cost
+// (the tilted bond keeps its length T_p): 0.6 T_p at 6 wall particles a side
+// (docs/stability.md).
 #include "lj_contact.hpp"
 
 #include <array>
@@ -67,34 +68,40 @@ class CellCellRepulsionSegment final : public Effect {
   // feel A.22's force.
   LjBand band(const State& s) const { return {0.5 * s.c.f0_rc, s.c.r0_cc, 0.0, s.c.r0_cc}; }
 
-  // Two passes: each wall particle's touches, then its force: its own push
-  // plus its lever-rule share of the pushes on segments it ends (force and
-  // moment are conserved). Each particle writes only its own force, in list
-  // order: the same bits at any thread count.
+  // Two passes over the wall particles that have a neighbour (the owners):
+  // each one's touches, then its force: its own push plus its lever-rule
+  // share of the pushes on segments it ends (force and moment are conserved).
+  // The list is symmetric, so every partner is an owner and has a slot this
+  // step. Each particle writes only its own force, in list order: the same
+  // bits at any thread count.
   void apply(State& s, const Neighbours& nb, double) override {
     const LjBand bd = band(s);
     const double r02 = bd.r0 * bd.r0;
     const std::vector<int>& own = nb.owners(Family::CellCell);
     const int m = static_cast<int>(own.size());
-    touches_.resize(s.p.size());
-    count_.assign(s.p.size(), 0);
+    slot_.resize(s.p.size());
+    touches_.resize(m);
+    count_.resize(m);
 #pragma omp parallel for schedule(static) if (m > kOmpContactOwnersSerial)
-    for (int q = 0; q < m; ++q) count_[own[q]] = nearest_segments(s, nb, own[q], r02, touches_[own[q]]);
-    force_.resize(m);
+    for (int q = 0; q < m; ++q) {
+      slot_[own[q]] = q;
+      count_[q] = nearest_segments(s, nb, own[q], r02, touches_[q]);
+    }
 #pragma omp parallel for schedule(static) if (m > kOmpContactOwnersSerial)
     for (int q = 0; q < m; ++q) {
       const int i = own[q];
       Eigen::Vector2d f = Eigen::Vector2d::Zero();
-      for (int k = 0; k < count_[i]; ++k) f += push(s, i, touches_[i][k], bd);
-      for (const int* r = nb.begin(Family::CellCell, i); r != nb.end(Family::CellCell, i); ++r)
-        for (int k = 0; k < count_[*r]; ++k) {
-          const Touch& t = touches_[*r][k];
+      for (int k = 0; k < count_[q]; ++k) f += push(s, i, touches_[q][k], bd);
+      for (const int* r = nb.begin(Family::CellCell, i); r != nb.end(Family::CellCell, i); ++r) {
+        const int o = slot_[*r];
+        for (int k = 0; k < count_[o]; ++k) {
+          const Touch& t = touches_[o][k];
           const double w = t.a == i ? 1 - t.t : t.b == i ? t.t : 0.0;
           if (w > 0) f -= w * push(s, *r, t, bd);
         }
-      force_[q] = f;
+      }
+      s.p.f.col(i) += f;
     }
-    for (int q = 0; q < m; ++q) s.p.f.col(own[q]) += force_[q];
   }
   std::optional<double> energy(const State& s, const Neighbours& nb) const override {
     const LjBand bd = band(s);
@@ -113,9 +120,9 @@ class CellCellRepulsionSegment final : public Effect {
   static Eigen::Vector2d push(const State& s, int i, const Touch& t, const LjBand& bd) {
     return band_f_over_r(t.d2, bd) * (s.p.x.col(i) - t.cp);
   }
-  std::vector<Touches> touches_;
+  std::vector<int> slot_;         // particle -> owner slot, valid for this step's owners
+  std::vector<Touches> touches_;  // by owner slot
   std::vector<int> count_;
-  std::vector<Eigen::Vector2d> force_;
 };
 
 }  // namespace
