@@ -22,6 +22,7 @@ The wall particles per side are read from the run's summary.json. The corners
 are every per_side-th wall particle of a cell, as the set-up lays them out
 (model/geometry.cpp). Pure Python; a 39-cell paper tissue takes some seconds.
 """
+import csv
 import json
 import math
 import pathlib
@@ -51,16 +52,21 @@ def grid(points, size):
     return g
 
 
-def nearest(p, points, g, size, accept):
-    """Distance from p to the nearest of points (within one grid ring) that accept() takes."""
+def nearest_by(p, points, g, size, measure):
+    """Smallest measure(j) over the points within one grid ring of p (inf for a point it refuses)."""
     gx, gy = int(p[0] // size), int(p[1] // size)
     best = math.inf
     for a in (-1, 0, 1):
         for b in (-1, 0, 1):
             for j in g.get((gx + a, gy + b), []):
-                if accept(points[j][1]):
-                    best = min(best, math.dist(p, points[j][0]))
+                best = min(best, measure(j))
     return best
+
+
+def nearest(p, points, g, size, accept):
+    """Distance from p to the nearest of points (within one grid ring) that accept() takes."""
+    return nearest_by(p, points, g, size,
+                      lambda j: math.dist(p, points[j][0]) if accept(points[j][1]) else math.inf)
 
 
 def per_side(run):
@@ -98,16 +104,14 @@ def double_wall_gaps(walls, k, shared, tp):
         for i, p in enumerate(wc):
             if i % k == 0 or not shared[(c, (i // k) % 6)]:
                 continue  # corners belong to two sides
-            gx, gy = int(p[0] // (3 * tp)), int(p[1] // (3 * tp))
-            best = math.inf
-            for a in (-1, 0, 1):
-                for b in (-1, 0, 1):
-                    for j in g.get((gx + a, gy + b), []):
-                        oc, oi = pts[j][1]
-                        if oc == c:
-                            continue
-                        ow = walls[oc]
-                        best = min(best, segment_distance(p, ow[oi], ow[(oi + 1) % len(ow)]) / tp)
+            def to_line(j, p=p, c=c):
+                oc, oi = pts[j][1]
+                if oc == c:
+                    return math.inf
+                ow = walls[oc]
+                return segment_distance(p, ow[oi], ow[(oi + 1) % len(ow)]) / tp
+
+            best = nearest_by(p, pts, g, 3 * tp, to_line)
             if math.isfinite(best):
                 out.append(best)
     return sorted(out)
@@ -119,9 +123,8 @@ def cells_share(state):
     cells = state / "cells.csv"
     if not outline or not cells.exists():
         return None
-    rows = cells.read_text().split("\n")
-    col = rows[0].split(",").index("A_m2")
-    return sum(float(r.split(",")[col]) for r in rows[1:] if r) / outline
+    with cells.open(newline="") as f:
+        return sum(float(r["A_m2"]) for r in csv.DictReader(f)) / outline
 
 
 def describe(run):
