@@ -18,6 +18,9 @@
 //   TissuePass/<case>         compute_rates with only pectin + cell_cell_repulsion
 //   Step/<case>               one full Simulation::step, every effect
 //   StepWithout/<effect>      the paper tissue step with that effect removed (1 thread)
+//   StepSwap/<case>/<effect>  the tissue step with one effect in place of the
+//                             case's (kSwaps: the wall-line contact of D35 for
+//                             eq. A.22's particle pairs), 1 thread
 //   Ceiling/parallel_compute  an ideal parallel loop: the machine's own speed-up limit
 //   Effect/<effect>           that effect's apply() alone on the paper tissue
 //                             (lists built, inside the full simulation; every thread count)
@@ -38,6 +41,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "io/provenance.hpp"
@@ -86,6 +90,12 @@ const std::vector<CaseSpec>& cases() {
   return c;
 }
 
+// Candidate replacements, timed on every tissue (issue 13: whether D35 can
+// become the library's contact law depends on what it costs per step too).
+const std::vector<std::pair<std::string, std::string>> kSwaps = {
+    {"cell_cell_repulsion", "cell_cell_repulsion_segment"},
+};
+
 // The passes time the registry's groups (model/registry.cpp), each as far as the case lists them.
 const std::vector<std::string> kFluid = drycell::effects_in(drycell::EffectGroup::Fluid);
 const std::vector<std::string> kWall = drycell::effects_in(drycell::EffectGroup::Wall);
@@ -130,6 +140,15 @@ std::vector<std::string> subset(const std::vector<std::string>& listed, const st
   std::vector<std::string> out;
   for (const auto& e : listed)
     if (std::find(keep.begin(), keep.end(), e) != keep.end()) out.push_back(e);
+  return out;
+}
+
+// The list with `from` replaced by `to` in its place; empty if `from` is not listed.
+std::vector<std::string> swapped(const std::vector<std::string>& listed, const std::string& from,
+                                 const std::string& to) {
+  if (std::find(listed.begin(), listed.end(), from) == listed.end()) return {};
+  std::vector<std::string> out = listed;
+  std::replace(out.begin(), out.end(), from, to);
   return out;
 }
 
@@ -229,11 +248,12 @@ void bm_step(benchmark::State& st, std::string key, std::vector<std::string> lis
 }
 
 // One effect's apply() alone, on the warmed paper tissue with every list built.
-void bm_effect(benchmark::State& st, std::string key, std::string effect, int threads) {
+void bm_effect(benchmark::State& st, std::string key, std::vector<std::string> list, std::string effect,
+               int threads) {
   guarded(st, [&](benchmark::State& st) {
     Threads scope(threads);
     const Prepared& p = prepared(key);
-    Simulation sim(p.warm, p.scene.effects_fresh);
+    Simulation sim(p.warm, list);
     sim.compute_rates(p.dt);  // geometry, rho and pressure as in a step
     drycell::Effect* e = nullptr;
     for (const auto& u : sim.effects())
@@ -344,6 +364,11 @@ void register_all() {
     const auto list = listed(c.file);
     for (int t : thread_counts)
       opts(benchmark::RegisterBenchmark(("Step/" + c.key + sfx(t)).c_str(), bm_step, c.key, list, t));
+    for (const auto& [from, to] : kSwaps) {
+      const auto other = swapped(list, from, to);
+      if (other.empty()) continue;
+      opts(benchmark::RegisterBenchmark(("StepSwap/" + c.key + "/" + to + sfx(1)).c_str(), bm_step, c.key, other, 1));
+    }
   }
   if (exists(kEquilibriumCase))
     for (const bool fast : {false, true})
@@ -365,9 +390,13 @@ void register_all() {
     opts(benchmark::RegisterBenchmark(("StepWithout/" + e + sfx(1)).c_str(), bm_step, paper->key, rest, 1));
   }
   // Each effect alone at every thread count too: which loops scale.
-  for (int t : thread_counts)
+  for (int t : thread_counts) {
     for (const auto& e : all)
-      opts(benchmark::RegisterBenchmark(("Effect/" + e + sfx(t)).c_str(), bm_effect, paper->key, e, t));
+      opts(benchmark::RegisterBenchmark(("Effect/" + e + sfx(t)).c_str(), bm_effect, paper->key, all, e, t));
+    for (const auto& [from, to] : kSwaps)
+      if (const auto other = swapped(all, from, to); !other.empty())
+        opts(benchmark::RegisterBenchmark(("Effect/" + to + sfx(t)).c_str(), bm_effect, paper->key, other, to, t));
+  }
 }
 
 }  // namespace
