@@ -18,6 +18,9 @@
 //   TissuePass/<case>         compute_rates with only pectin + cell_cell_repulsion
 //   Step/<case>               one full Simulation::step, every effect
 //   StepWithout/<effect>      the paper tissue step with that effect removed (1 thread)
+//   StepDried/<case>          the step of a dried state: the warmed fresh state
+//                             set to X/X0 = 0.8 with the case's dried effects
+//                             and warmed again (fluid_cohesion at full strength)
 //   StepSwap/<case>/<effect>  the tissue step with one effect in place of the
 //                             case's (kSwaps: the wall-line contact of D35 for
 //                             eq. A.22's particle pairs), 1 thread
@@ -51,6 +54,7 @@
 #include "model/registry.hpp"
 #include "model/run_state.hpp"
 #include "model/simulation.hpp"
+#include "model/sweep.hpp"
 
 #ifndef DRYCELL_SOURCE_DIR
 #define DRYCELL_SOURCE_DIR "."
@@ -62,6 +66,8 @@ using drycell::Simulation;
 using drycell::State;
 
 constexpr int kWarmSteps = 300;
+constexpr double kDriedX = 0.8;     // StepDried: the first dried state, fluid_cohesion at full strength
+constexpr long kDriedSteps = 6000;  // StepDried: steps of its ramp before timing (the ramp is 2e-5 s)
 const std::string kPaperTissue = "apple_dense_paper";
 
 struct CaseSpec {
@@ -90,6 +96,16 @@ const std::vector<CaseSpec>& cases() {
   return c;
 }
 
+// The dried step is timed on the library's own cases (the default reading,
+// with fluid_cohesion, which the turgor twins above do not list).
+const std::vector<CaseSpec>& dried_cases() {
+  static const std::vector<CaseSpec> c = {
+      {"apple_dense_quick", "cases/tissue/apple_dense_quick.toml", true},
+      {"apple_dense_paper", "cases/tissue/apple_dense_paper.toml", true},
+  };
+  return c;
+}
+
 // Candidate replacements, timed on every tissue (issue 13: whether D35 can
 // become the library's contact law depends on what it costs per step too).
 const std::vector<std::pair<std::string, std::string>> kSwaps = {
@@ -113,12 +129,13 @@ struct Prepared {
   double dt = 0;
 };
 
-const Prepared& prepared(const std::string& key) {
+const Prepared& prepared(const std::string& key, const std::vector<CaseSpec>& from = cases()) {
   static std::map<std::string, std::unique_ptr<Prepared>> cache;
-  auto it = cache.find(key);
+  const std::string slot = (&from == &cases() ? "" : "dried:") + key;
+  auto it = cache.find(slot);
   if (it != cache.end()) return *it->second;
-  const auto spec = std::find_if(cases().begin(), cases().end(), [&](const CaseSpec& c) { return c.key == key; });
-  if (spec == cases().end()) throw std::runtime_error("unknown case " + key);
+  const auto spec = std::find_if(from.begin(), from.end(), [&](const CaseSpec& c) { return c.key == key; });
+  if (spec == from.end()) throw std::runtime_error("unknown case " + key);
   auto p = std::make_unique<Prepared>();
   try {
     p->scene = drycell::load_scene(source_dir() + "/" + spec->file);
@@ -131,6 +148,36 @@ const Prepared& prepared(const std::string& key) {
   Simulation sim(std::move(s), sc.effects_fresh);
   p->dt = sc.run.dt > 0 ? sc.run.dt : sc.run.dt_factor * sim.stable_dt();
   for (int k = 0; k < kWarmSteps; ++k) sim.step(p->dt);
+  p->warm = sim.state();
+  return *cache.emplace(slot, std::move(p)).first->second;
+}
+
+bool finite(const State& s) { return s.p.x.allFinite() && s.p.v.allFinite(); }
+
+// The first dried state, as the sweep runs it: the warmed fresh state taken
+// as the fresh reference, then the case's ramp towards X/X0 = 0.8 with its
+// dried effects for kDriedSteps steps (past the ramp's end, so fluid_cohesion,
+// D30, is at full strength; setting X at once instead throws the tissue into
+// a transient that blows up). Not a settled dried state (its walls have not
+// closed in, so it has somewhat fewer close pairs), but every dried-only
+// cost is in its step. Counter x_over_x0: the dryness it reached.
+const Prepared& prepared_dried(const std::string& key) {
+  static std::map<std::string, std::unique_ptr<Prepared>> cache;
+  auto it = cache.find(key);
+  if (it != cache.end()) return *it->second;
+  const Prepared& fresh = prepared(key, dried_cases());
+  auto p = std::make_unique<Prepared>();
+  p->scene = fresh.scene;
+  const auto plan = drycell::sweep_plan(p->scene);
+  State s = fresh.warm;
+  drycell::record_fresh_reference(s);
+  Simulation sim(std::move(s), plan.effects_dried);
+  auto run = plan.run;
+  run.max_steps = kDriedSteps;
+  run.checkpoint_interval = 0;
+  const auto r = drycell::run_state(sim, 1.0, kDriedX, plan.drying_at(kDriedX), run, nullptr);
+  if (r.stop_reason == "unstable") throw std::runtime_error("dried warm-up of " + key + ": " + r.diag.message);
+  p->dt = run.dt > 0 ? run.dt : run.dt_factor * sim.stable_dt();
   p->warm = sim.state();
   return *cache.emplace(key, std::move(p)).first->second;
 }
@@ -181,8 +228,6 @@ void counters(benchmark::State& st, int particles) {
                          benchmark::Counter::kIsRate);
 }
 
-bool finite(const State& s) { return s.p.x.allFinite() && s.p.v.allFinite(); }
-
 // Runs `body(st)` with preparation errors reported as skipped benchmarks.
 template <class F>
 void guarded(benchmark::State& st, F&& body) {
@@ -229,10 +274,10 @@ void bm_pass(benchmark::State& st, std::string key, std::vector<std::string> kee
   });
 }
 
-void bm_step(benchmark::State& st, std::string key, std::vector<std::string> list, int threads) {
+void bm_step(benchmark::State& st, std::string key, std::vector<std::string> list, int threads, bool dried) {
   guarded(st, [&](benchmark::State& st) {
     Threads scope(threads);
-    const Prepared& p = prepared(key);
+    const Prepared& p = dried ? prepared_dried(key) : prepared(key);
     Simulation sim(p.warm, list);
     const long builds0 = sim.neighbours().builds();
     for (auto _ : st) {
@@ -241,6 +286,11 @@ void bm_step(benchmark::State& st, std::string key, std::vector<std::string> lis
     }
     if (!finite(sim.state())) { st.SkipWithError("state went non-finite"); return; }
     counters(st, sim.state().p.size());
+    if (dried) {
+      double x = 0;
+      for (const auto& c : sim.state().cells) x += c.x_over_x0;
+      st.counters["x_over_x0"] = x / std::max<size_t>(1, sim.state().cells.size());
+    }
     // Neighbour list rebuilds per 1000 steps (part of the step's cost).
     st.counters["nb_builds_per_kstep"] =
         1000.0 * static_cast<double>(sim.neighbours().builds() - builds0) / std::max<double>(1, st.iterations());
@@ -294,6 +344,14 @@ void bm_ceiling(benchmark::State& st, int threads) {
 std::vector<std::string> listed(const std::string& file) {
   try {
     return drycell::load_scene(source_dir() + "/" + file).effects_fresh;
+  } catch (const drycell::CaseError&) {
+    return {};
+  }
+}
+
+std::vector<std::string> listed_dried(const std::string& file) {
+  try {
+    return drycell::load_scene(source_dir() + "/" + file).effects_dried;
   } catch (const drycell::CaseError&) {
     return {};
   }
@@ -363,13 +421,18 @@ void register_all() {
   for (const auto& c : present) {
     const auto list = listed(c.file);
     for (int t : thread_counts)
-      opts(benchmark::RegisterBenchmark(("Step/" + c.key + sfx(t)).c_str(), bm_step, c.key, list, t));
+      opts(benchmark::RegisterBenchmark(("Step/" + c.key + sfx(t)).c_str(), bm_step, c.key, list, t, false));
     for (const auto& [from, to] : kSwaps) {
       const auto other = swapped(list, from, to);
       if (other.empty()) continue;
-      opts(benchmark::RegisterBenchmark(("StepSwap/" + c.key + "/" + to + sfx(1)).c_str(), bm_step, c.key, other, 1));
+      opts(benchmark::RegisterBenchmark(("StepSwap/" + c.key + "/" + to + sfx(1)).c_str(), bm_step, c.key, other, 1, false));
     }
   }
+  for (const auto& c : dried_cases())
+    if (exists(c.file))
+      for (int t : thread_counts)
+        opts(benchmark::RegisterBenchmark(("StepDried/" + c.key + sfx(t)).c_str(), bm_step, c.key,
+                                          listed_dried(c.file), t, true));
   if (exists(kEquilibriumCase))
     for (const bool fast : {false, true})
       benchmark::RegisterBenchmark(("Equilibrium/apple_mini_quick/settle:" + std::string(fast ? "fast" : "dynamics") + sfx(1)).c_str(),
@@ -387,7 +450,7 @@ void register_all() {
     const auto rest = without(all, e);
     // A removal that leaves a dependency unmet is not a valid composition.
     if (!drycell::check_effect_list(rest).empty()) continue;
-    opts(benchmark::RegisterBenchmark(("StepWithout/" + e + sfx(1)).c_str(), bm_step, paper->key, rest, 1));
+    opts(benchmark::RegisterBenchmark(("StepWithout/" + e + sfx(1)).c_str(), bm_step, paper->key, rest, 1, false));
   }
   // Each effect alone at every thread count too: which loops scale.
   for (int t : thread_counts) {

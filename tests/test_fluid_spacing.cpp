@@ -6,8 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "helpers.hpp"
+#include "model/effects/effects.hpp"
 #include "model/measure.hpp"
 #include "model/registry.hpp"
 
@@ -151,6 +153,24 @@ TEST(ArtificialStress, OnlyInTensionAndRepulsive) {
   const Eigen::Vector2d ab = s.p.x.col(b) - s.p.x.col(a);
   EXPECT_LT(f.col(a).dot(ab), 0.0);  // a pushed away from b
   EXPECT_GT(f.col(b).dot(ab), 0.0);
+}
+
+// Fluid cohesion (D30) evaluates its pair shape from a table of cubic
+// pieces, not libm's cos (the cosine was 40 % of a dried paper tissue's
+// step). On a grid 37 times finer than the table's and at its nodes it is
+// the cosine to 2e-12 (the pieces' error bound is 1.2e-12); beyond H it is 0.
+TEST(FluidCohesion, ShapeTableIsTheCosine) {
+  const double H = 3.7e-6;
+  double worst = 0;
+  for (int k = 0; k < 37 * 1024; ++k) {
+    const double r = H * k / (37.0 * 1024);
+    worst = std::max(worst, std::abs(effects::cohesion_shape(r, H) - std::cos(1.5 * std::numbers::pi * r / H)));
+  }
+  EXPECT_LT(worst, 2e-12);
+  EXPECT_GT(worst, 0.0);  // a table, not the cosine itself: the test sees which it measures
+  EXPECT_EQ(effects::cohesion_shape(H, H), 0.0);
+  EXPECT_EQ(effects::cohesion_shape(1.5 * H, H), 0.0);
+  EXPECT_NEAR(effects::cohesion_shape(H / 3, H), 0.0, 1e-12);  // repulsive core ends at H/3
 }
 
 // Density diffusion (delta-SPH): nothing on a uniform density; a particle

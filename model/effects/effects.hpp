@@ -29,4 +29,8 @@ std::unique_ptr<Effect> make_pectin();
 std::unique_ptr<Effect> make_cell_cell_repulsion();
 std::unique_ptr<Effect> make_cell_cell_repulsion_segment();
 std::unique_ptr<Effect> make_relaxation_damping();
+
+// fluid_cohesion's pair shape cos(3 pi r / (2H)) for r < H, 0 beyond (D30),
+// as the effect evaluates it (a table, fluid_cohesion.cpp).
+double cohesion_shape(double r, double H);
 }  // namespace drycell::effects

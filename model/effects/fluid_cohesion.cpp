@@ -10,6 +10,7 @@
 // fresh, turgid state; full from X/X0 = 0.8 down) so the fresh state is the
 // paper's.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -22,7 +23,48 @@ namespace {
 
 constexpr double kOnsetSpan = 0.2;  // full strength once X/X0 has fallen by this much
 
-double shape(double r, double H) { return r < H ? std::cos(1.5 * std::numbers::pi * r / H) : 0.0; }
+// cos(3 pi q / 2) on q = r/H in [0, 1), as a table of cubic Hermite pieces
+// (values and slopes exact at the nodes). Why: in a dried state the cosine
+// was 40 % of a paper tissue's step (perf, grape dense at 16 a side in 0.8);
+// the table's piece costs a fraction of libm's cos. Its error is at most
+// (3 pi/2)^4 / (384 N^4) = 1.2e-12 of the force scale (test
+// FluidCohesion.ShapeTableIsTheCosine), far below anything the run resolves.
+class ShapeTable {
+ public:
+  static constexpr int kPieces = 1024;
+  ShapeTable() {
+    constexpr double w = 1.5 * std::numbers::pi;
+    for (int k = 0; k < kPieces; ++k) {
+      const double q0 = static_cast<double>(k) / kPieces, q1 = static_cast<double>(k + 1) / kPieces;
+      const double f0 = std::cos(w * q0), f1 = std::cos(w * q1);
+      const double d0 = -w * std::sin(w * q0) / kPieces, d1 = -w * std::sin(w * q1) / kPieces;
+      c_[k] = {f0, d0, 3 * (f1 - f0) - 2 * d0 - d1, 2 * (f0 - f1) + d0 + d1};
+    }
+  }
+  double operator()(double q) const {
+    const double u = q * kPieces;
+    const int k = static_cast<int>(u);
+    const double t = u - k;
+    const auto& c = c_[k];
+    return c[0] + t * (c[1] + t * (c[2] + t * c[3]));
+  }
+
+ private:
+  std::array<std::array<double, 4>, kPieces> c_;
+};
+
+const ShapeTable& shape_table() {
+  static const ShapeTable table;
+  return table;
+}
+
+}  // namespace
+
+double cohesion_shape(double r, double H) { return r < H ? shape_table()(r / H) : 0.0; }
+
+namespace {
+
+double shape(double r, double H) { return cohesion_shape(r, H); }
 
 double onset(double x_over_x0) { return std::clamp((1.0 - x_over_x0) / kOnsetSpan, 0.0, 1.0); }
 
