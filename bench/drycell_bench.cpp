@@ -280,8 +280,16 @@ void bm_step(benchmark::State& st, std::string key, std::vector<std::string> lis
     const Prepared& p = dried ? prepared_dried(key) : prepared(key);
     Simulation sim(p.warm, list);
     const long builds0 = sim.neighbours().builds();
+    // The step as a run takes it: an adaptive dt is renewed every
+    // check_interval steps (model/run_state.cpp). With the warm state's dt
+    // kept, a fresh tissue still inflating outruns it and goes non-finite
+    // after some 1,000 steps (Step/apple_dense_quick at min_time 0.5 s).
+    const auto& rc = p.scene.run;
+    double dt = p.dt;
+    long n = 0;
     for (auto _ : st) {
-      sim.step(p.dt);
+      sim.step(dt);
+      if (rc.dt <= 0 && rc.check_interval > 0 && ++n % rc.check_interval == 0) dt = rc.dt_factor * sim.stable_dt();
       benchmark::ClobberMemory();
     }
     if (!finite(sim.state())) { st.SkipWithError("state went non-finite"); return; }
