@@ -349,17 +349,10 @@ void bm_ceiling(benchmark::State& st, int threads) {
 
 // Effect lists are known only after the case files are read; a case that
 // does not load is still registered and then reported as skipped.
-std::vector<std::string> listed(const std::string& file) {
+std::vector<std::string> listed(const std::string& file, bool dried = false) {
   try {
-    return drycell::load_scene(source_dir() + "/" + file).effects_fresh;
-  } catch (const drycell::CaseError&) {
-    return {};
-  }
-}
-
-std::vector<std::string> listed_dried(const std::string& file) {
-  try {
-    return drycell::load_scene(source_dir() + "/" + file).effects_dried;
+    const auto sc = drycell::load_scene(source_dir() + "/" + file);
+    return dried ? sc.effects_dried : sc.effects_fresh;
   } catch (const drycell::CaseError&) {
     return {};
   }
@@ -440,7 +433,7 @@ void register_all() {
     if (exists(c.file))
       for (int t : thread_counts)
         opts(benchmark::RegisterBenchmark(("StepDried/" + c.key + sfx(t)).c_str(), bm_step, c.key,
-                                          listed_dried(c.file), t, true));
+                                          listed(c.file, true), t, true));
   if (exists(kEquilibriumCase))
     for (const bool fast : {false, true})
       benchmark::RegisterBenchmark(("Equilibrium/apple_mini_quick/settle:" + std::string(fast ? "fast" : "dynamics") + sfx(1)).c_str(),

@@ -64,8 +64,6 @@ double cohesion_shape(double r, double H) { return r < H ? shape_table()(r / H) 
 
 namespace {
 
-double shape(double r, double H) { return cohesion_shape(r, H); }
-
 double onset(double x_over_x0) { return std::clamp((1.0 - x_over_x0) / kOnsetSpan, 0.0, 1.0); }
 
 // sum_j r_j f(r_j) over the neighbours of one point of a square lattice of
@@ -77,7 +75,7 @@ double lattice_virial(double dx, double H) {
     for (int w = -reach; w <= reach; ++w)
       if (u != 0 || w != 0) {
         const double r = dx * std::hypot(u, w);
-        v += r * shape(r, H);
+        v += r * cohesion_shape(r, H);
       }
   return v;
 }
@@ -106,7 +104,7 @@ class FluidCohesion final : public Effect {
       for (int k = 0; k < m; ++k) {
         const Eigen::Vector2d d = p.x.col(i) - p.x.col(J[k]);
         const double r = d.norm();
-        if (r > 0) acc += (shape(r, H) / r) * d;
+        if (r > 0) acc += (cohesion_shape(r, H) / r) * d;
       }
       p.f.col(i) += (g * unit * s.mat.cohesion_pressure * cell.Z) * acc;
     }
