@@ -184,8 +184,10 @@ void Neighbours::fill_sph_pairs(const State& s, const Grad& grad) {
       const double dx = xi - s.p.x(0, j), dy = yi - s.p.x(1, j);
       const double r2 = dx * dx + dy * dy;
       if (r2 >= cut2) continue;
+      const double r = std::sqrt(r2);
       sph_j_[w] = j;
-      sph_F_[w] = grad(std::sqrt(r2));
+      sph_r_[w] = r;
+      sph_F_[w] = grad(r);
       ++w;
     }
     sph_len_[i] = w - off[i];
@@ -199,6 +201,7 @@ void Neighbours::update_sph_pairs(const State& s) {
   sph_len_.resize(n);
   sph_j_.resize(idx_[f].size());
   sph_F_.resize(idx_[f].size());
+  sph_r_.resize(idx_[f].size());
   if (s.c.kernel == kernel::Kind::Quartic)
     fill_sph_pairs(s, kernel::GradOverR(s.h));
   else

@@ -51,13 +51,15 @@ class Neighbours {
   long pair_count(Family f) const { return has(f) ? static_cast<long>(idx_[fi(f)].size()) : 0; }
 
   // SPH pairs of this step: the FluidFluid partners of i that lie within 2h
-  // now, with F = (1/r) dW/dr. The three SPH effects need the same kernel
-  // values; they are evaluated once per step here instead of once per effect.
-  // Simulation refreshes them after the geometry stage (h is final then).
+  // now, with their distance r and F = (1/r) dW/dr. The SPH effects and the
+  // fluid cohesion need the same values; they are evaluated once per step
+  // here instead of once per effect. Simulation refreshes them after the
+  // geometry stage (h is final then).
   void update_sph_pairs(const State& s);
   int sph_count(int i) const { return sph_len_[i]; }
   const int* sph_j(int i) const { return sph_j_.data() + off_[fi(Family::FluidFluid)][i]; }
   const double* sph_F(int i) const { return sph_F_.data() + off_[fi(Family::FluidFluid)][i]; }
+  const double* sph_r(int i) const { return sph_r_.data() + off_[fi(Family::FluidFluid)][i]; }
 
  private:
   template <class Grad>
@@ -73,7 +75,7 @@ class Neighbours {
   std::vector<int> bin_start_, bin_items_, bin_of_;
   // SPH pair table, laid out like the FluidFluid lists (same offsets).
   std::vector<int> sph_len_, sph_j_;
-  std::vector<double> sph_F_;
+  std::vector<double> sph_F_, sph_r_;
   long builds_ = 0;
 };
 

@@ -41,6 +41,8 @@ class ShapeTable {
       c_[k] = {f0, d0, 3 * (f1 - f0) - 2 * d0 - d1, 2 * (f0 - f1) + d0 + d1};
     }
   }
+  // The shape at r (0 from r = H on); inline so the pair loop pays no call.
+  double at(double r, double H) const { return r < H ? (*this)(r / H) : 0.0; }
   double operator()(double q) const {
     const double u = q * kPieces;
     const int k = static_cast<int>(u);
@@ -60,7 +62,7 @@ const ShapeTable& shape_table() {
 
 }  // namespace
 
-double cohesion_shape(double r, double H) { return r < H ? shape_table()(r / H) : 0.0; }
+double cohesion_shape(double r, double H) { return shape_table().at(r, H); }
 
 namespace {
 
@@ -92,6 +94,7 @@ class FluidCohesion final : public Effect {
     const double unit = unit_strength(s);  // s per (P_c Z), 0 if nothing to do
     if (unit == 0) return;
     const double H = 2.0 * s.h;
+    const ShapeTable& shape = shape_table();
 #pragma omp parallel for schedule(static) if (n > kOmpParticles)
     for (int i = 0; i < n; ++i) {
       const int m = nb.sph_count(i);
@@ -100,11 +103,11 @@ class FluidCohesion final : public Effect {
       const double g = onset(cell.x_over_x0);
       if (g == 0) continue;
       const int* J = nb.sph_j(i);
+      const double* R = nb.sph_r(i);  // |x_i - x_j|, the same value d.norm() gives
       Eigen::Vector2d acc = Eigen::Vector2d::Zero();
       for (int k = 0; k < m; ++k) {
-        const Eigen::Vector2d d = p.x.col(i) - p.x.col(J[k]);
-        const double r = d.norm();
-        if (r > 0) acc += (cohesion_shape(r, H) / r) * d;
+        const double r = R[k];
+        if (r > 0) acc += (shape.at(r, H) / r) * (p.x.col(i) - p.x.col(J[k]));
       }
       p.f.col(i) += (g * unit * s.mat.cohesion_pressure * cell.Z) * acc;
     }
