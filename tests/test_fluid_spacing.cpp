@@ -238,6 +238,32 @@ TEST(KernelChoice, TheConsistencyMeasureAndThePairTableUseTheRunsKernel) {
   EXPECT_NE(gq, gw);
 }
 
+// The pair table's distances (read by fluid_cohesion instead of taking the
+// norm again) are the norm of x_i - x_j to the last bit, for every fluid pair
+// of a cell within 2h and none beyond, on a fluid jittered off its lattice.
+TEST(SphPairTable, DistanceIsTheNormAtEveryPairWithin2h) {
+  State s = test::make_state(test::apple(), 8, {1});
+  for (int i = 0; i < s.p.size(); ++i)
+    if (s.p.is_fluid(i)) s.p.x.col(i) += 0.05 * s.h * Eigen::Vector2d(std::sin(3.7 * i), std::cos(5.3 * i));
+  Simulation sim(std::move(s), {"continuity", "smoothing_length"});
+  sim.compute_rates(1e-9);
+  const Neighbours& nb = sim.neighbours();
+  const State& st = sim.state();
+  long pairs = 0, brute = 0, unequal = 0;
+  for (int i = 0; i < st.p.size(); ++i) {
+    for (int q = 0; q < nb.sph_count(i); ++q, ++pairs)
+      if (nb.sph_r(i)[q] != (st.p.x.col(i) - st.p.x.col(nb.sph_j(i)[q])).norm()) ++unequal;
+    if (!st.p.is_fluid(i)) continue;
+    for (int j = 0; j < st.p.size(); ++j)
+      if (j != i && st.p.is_fluid(j) && st.p.cell[j] == st.p.cell[i] &&
+          (st.p.x.col(i) - st.p.x.col(j)).squaredNorm() < 4 * st.h * st.h)
+        ++brute;
+  }
+  ASSERT_GT(pairs, 1000);
+  EXPECT_EQ(unequal, 0);
+  EXPECT_EQ(pairs, brute);
+}
+
 // The spread the consistency check judges a cell mean with (its sampling
 // error sd / sqrt(n)): the sample standard deviation of e_i over the
 // interior particles. It lies between the bounds the range sets, and scaling
