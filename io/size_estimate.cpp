@@ -12,8 +12,12 @@ namespace {
 // 2026): a 20 x 20-cell tissue at 16 a side, 267,000 particles, 248 MB
 // (estimate 251 MiB); the 39-cell paper tissue, 26,000 particles, 31 MB.
 constexpr double kBytesPerParticle = 600;
-// Per neighbour-list entry: partner index, SPH partner and kernel factor.
-constexpr double kBytesPerPair = 16;
+// Per neighbour-list entry: partner index, SPH partner, kernel factor and
+// (since 0942194) the pair's distance, which fluid_cohesion reads. A dried
+// state keeps more entries than this counts (its walls and fluid pack closer
+// inside lists of the set-up cut-offs): the 39-cell paper tissue peaked at
+// 37 MB fresh and 61 MB in its 0.6 state (2026-12-24).
+constexpr double kBytesPerPair = 24;
 }  // namespace
 
 SizeEstimate estimate_size(const Material& m, long per_side, double fluid_gap, double cells) {
