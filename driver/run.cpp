@@ -30,11 +30,8 @@ class DriverObserver final : public SweepObserver {
   void unstable(const State& good, const Diagnostic& d) override { folder_.unstable(good, d); }
   void state_done(const FinishedState& f) override { folder_.state_done(f); }
   void checkpoint(const SweepPosition& at) override {
-    SweepCheckpoint ck;
-    ck.case_name = sc_.name, ck.case_digest = digest_, ck.revision = program_identity();
-    ck.sweep = at;
-    ck.sweep_csv = folder_.sweep_csv(), ck.series_csv = folder_.series_csv();
-    write_checkpoint(path_, ck);
+    const CheckpointHead head{sc_.name, digest_, program_identity()};
+    write_checkpoint(path_, head, at, folder_.sweep_csv(), folder_.series_csv());
     if (opt_.stop_after_checkpoints > 0 && ++written_ == opt_.stop_after_checkpoints) throw SweepInterrupted();
   }
   const std::string& path() const { return path_; }

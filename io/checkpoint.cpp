@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <memory>
 #include <stdexcept>
 #include <type_traits>
 
@@ -22,37 +23,52 @@ constexpr char kMagic[8] = {'D', 'R', 'Y', 'C', 'K', 'P', 'T', '4'};
 class Out {
  public:
   static constexpr bool loading = false;
+  // count_only: add up the bytes, store none (the sizing pass, so the one
+  // buffer is allocated once at its final size: a growing string would hold
+  // its old and new copy at once, and a paper tissue's payload is some 6 MB).
+  explicit Out(bool count_only = false) : count_only_(count_only) {}
+  void reserve(size_t n) { buf_.reserve(n); }
+  size_t size() const { return count_only_ ? n_ : buf_.size(); }
   template <class T>
-  void pod(const T& v) { buf_.append(reinterpret_cast<const char*>(&v), sizeof(T)); }
+  void pod(const T& v) { append(&v, sizeof(T)); }
   // Stored as S (a fixed width), held as T.
   template <class S, class T>
   void as(const T& v) { pod(static_cast<S>(v)); }
-  void str(const std::string& s) { pod<std::uint64_t>(s.size()), buf_.append(s); }
+  void str(const std::string& s) { pod<std::uint64_t>(s.size()), append(s.data(), s.size()); }
   template <class T>
   void vec(const std::vector<T>& v) {
     pod<std::uint64_t>(v.size());
-    buf_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+    append(v.data(), v.size() * sizeof(T));
   }
   template <class M>
   void mat(const M& m, const char*) {
     pod<std::uint64_t>(m.size());
-    buf_.append(reinterpret_cast<const char*>(m.data()), m.size() * sizeof(double));
+    append(m.data(), m.size() * sizeof(double));
   }
   // A count the set-up fixes (particles, cells): written; checked on loading.
   void count(std::int64_t n, const char*) { pod(n); }
   // A list whose length the checkpoint decides (the finished states).
   template <class T>
   void list_size(const std::vector<T>& v) { pod<std::uint64_t>(v.size()); }
-  const std::string& bytes() const { return buf_; }
+  std::string& bytes() { return buf_; }
 
  private:
+  void append(const void* p, size_t n) {
+    if (count_only_)
+      n_ += n;
+    else if (n)
+      buf_.append(static_cast<const char*>(p), n);
+  }
+  bool count_only_;
+  size_t n_ = 0;
   std::string buf_;
 };
 
 class In {
  public:
   static constexpr bool loading = true;
-  In(std::string bytes, std::string path) : buf_(std::move(bytes)), path_(std::move(path)) {}
+  // Reads `bytes` from offset `at` on (the payload after the file's head).
+  In(std::string bytes, std::string path, size_t at) : buf_(std::move(bytes)), path_(std::move(path)), at_(at) {}
   template <class T>
   void pod(T& v) {
     need(sizeof(T));
@@ -136,12 +152,12 @@ void state_fields(A& a, S& s) {
 }
 
 // Everything after the case name, digest and revision (read first, to refuse
-// a foreign checkpoint before anything else). C is SweepCheckpoint or const.
-// `base`: the set-up state a loaded State starts from.
-template <class A, class C>
-void checkpoint_fields(A& a, C& ck, const State* base) {
-  auto& sw = ck.sweep;
-  a.template as<std::int32_t>(sw.state_index), a.pod(sw.x_prev), a.str(ck.sweep_csv);
+// a foreign checkpoint before anything else). P is SweepPosition or const,
+// S std::string or const: writing reads the sweep's own position and texts,
+// copying nothing. `base`: the set-up state a loaded State starts from.
+template <class A, class P, class S>
+void checkpoint_fields(A& a, P& sw, S& sweep_csv, S& series_csv, const State* base) {
+  a.template as<std::int32_t>(sw.state_index), a.pod(sw.x_prev), a.str(sweep_csv);
   a.list_size(sw.done);
   for (auto& b : sw.done) {
     a.pod(b.x_nominal), a.pod(b.x_measured), a.pod(b.A), a.pod(b.P), a.pod(b.steps), a.pod(b.sim_time);
@@ -149,13 +165,21 @@ void checkpoint_fields(A& a, C& ck, const State* base) {
     a.str(b.stop_reason), a.str(b.diagnostic);
   }
   a.template as<std::uint8_t>(sw.have_fresh);
-  if constexpr (A::loading) sw.fresh = *base, sw.state = *base;
-  if (sw.have_fresh) state_fields(a, sw.fresh);
+  if constexpr (A::loading) {
+    if (sw.have_fresh) {
+      auto fresh = std::make_shared<State>(*base);
+      state_fields(a, *fresh);
+      sw.fresh = std::move(fresh);
+    }
+    sw.state = *base;
+  } else if (sw.have_fresh) {
+    state_fields(a, *sw.fresh);
+  }
   state_fields(a, sw.state);
   auto& g = sw.progress;
   a.pod(g.start), a.pod(g.step0), a.pod(g.M_start), a.pod(g.moved_start), a.pod(g.dt), a.pod(g.dt_first);
   a.pod(g.dt_min), a.pod(g.dt_max), a.pod(g.wall_before), a.vec(g.detector);
-  a.str(ck.series_csv);
+  a.str(series_csv);
   a.template as<std::int64_t>(sw.neighbour_builds);
 }
 
@@ -163,18 +187,30 @@ void checkpoint_fields(A& a, C& ck, const State* base) {
 
 std::string scene_digest(const Scene& sc) { return files_digest({sc.case_file, sc.material_file}); }
 
-void write_checkpoint(const std::string& path, const SweepCheckpoint& ck) {
+void write_checkpoint(const std::string& path, const CheckpointHead& head, const SweepPosition& at,
+                      const std::string& sweep_csv, const std::string& series_csv) {
+  // The magic, a checksum slot, then the payload; the checksum (of the
+  // payload) goes into its slot last. One buffer of the final size.
+  constexpr size_t kSum = sizeof kMagic, kHead = sizeof kMagic + sizeof(std::uint64_t);
+  auto fill = [&](Out& o) {
+    for (char ch : kMagic) o.pod(ch);
+    o.pod<std::uint64_t>(0);
+    o.str(head.case_name), o.str(head.case_digest), o.str(head.revision);
+    checkpoint_fields(o, at, sweep_csv, series_csv, nullptr);
+  };
+  Out sizer(true);
+  fill(sizer);
   Out o;
-  o.str(ck.case_name), o.str(ck.case_digest), o.str(ck.revision);
-  checkpoint_fields(o, ck, nullptr);
-  Out head;
-  for (char ch : kMagic) head.pod(ch);
-  head.pod<std::uint64_t>(fnv1a64(o.bytes()));
-  atomic_write(path, head.bytes() + o.bytes());
+  o.reserve(sizer.size());
+  fill(o);
+  std::string& bytes = o.bytes();
+  const std::uint64_t sum = fnv1a64(std::string_view(bytes).substr(kHead));
+  std::memcpy(bytes.data() + kSum, &sum, sizeof sum);
+  atomic_write(path, bytes);
 }
 
 SweepCheckpoint read_checkpoint(const std::string& path, const Scene& sc, const State& base, bool any_revision) {
-  const std::string bytes = read_file(path);
+  std::string bytes = read_file(path);
   constexpr size_t kHead = sizeof kMagic + sizeof(std::uint64_t);
   if (bytes.size() < kHead || bytes.compare(0, sizeof kMagic, kMagic, sizeof kMagic) != 0)
     throw std::runtime_error(path + ": not a DryCell checkpoint (of this version)");
@@ -182,7 +218,7 @@ SweepCheckpoint read_checkpoint(const std::string& path, const Scene& sc, const 
   std::memcpy(&sum, bytes.data() + sizeof kMagic, sizeof sum);
   if (fnv1a64(std::string_view(bytes).substr(kHead)) != sum)
     throw std::runtime_error(path + ": checksum mismatch: the checkpoint is damaged; run without --resume to start over");
-  In in(bytes.substr(kHead), path);
+  In in(std::move(bytes), path, kHead);
   SweepCheckpoint ck;
   in.str(ck.case_name), in.str(ck.case_digest), in.str(ck.revision);
   if (ck.case_name != sc.name || ck.case_digest != scene_digest(sc))
@@ -191,7 +227,7 @@ SweepCheckpoint read_checkpoint(const std::string& path, const Scene& sc, const 
   if (ck.revision != program_identity() && !any_revision)
     throw std::runtime_error(path + ": written by program " + ck.revision + ", this is " + program_identity() +
                              "; a resumed run would not match an uninterrupted one");
-  checkpoint_fields(in, ck, &base);
+  checkpoint_fields(in, ck.sweep, ck.sweep_csv, ck.series_csv, &base);
   const int k = ck.sweep.state_index;
   if (k < 0 || k >= static_cast<int>(sc.states.size()) || !in.at_end())
     throw std::runtime_error(path + ": inconsistent checkpoint (state index or trailing bytes)");

@@ -13,8 +13,12 @@
 
 namespace drycell {
 
-struct SweepCheckpoint {
+// What a checkpoint is for: read first, so a foreign one is refused early.
+struct CheckpointHead {
   std::string case_name, case_digest, revision;
+};
+
+struct SweepCheckpoint : CheckpointHead {
   SweepPosition sweep;     // where the sweep stands (model/sweep.hpp)
   std::string sweep_csv;   // sweep.csv of the finished states (io/run_writer.hpp)
   std::string series_csv;  // the running state's time series so far
@@ -25,7 +29,10 @@ struct SweepCheckpoint {
 std::string scene_digest(const Scene& sc);
 // The file is the magic, the FNV-1a 64 checksum of the payload, the payload;
 // a checkpoint whose payload does not match its checksum is refused.
-void write_checkpoint(const std::string& path, const SweepCheckpoint& ck);
+// Written from the sweep's own position and texts (nothing is copied: a dried
+// paper tissue's checkpoint once held four copies of its states at once).
+void write_checkpoint(const std::string& path, const CheckpointHead& head, const SweepPosition& at,
+                      const std::string& sweep_csv, const std::string& series_csv);
 // `base` is the scene's set-up state: it supplies what never changes (the
 // material, constants, bonds, pores); its sizes must match the checkpoint.
 // `any_revision`: accept a checkpoint of another program revision (the probe,

@@ -8,6 +8,7 @@
 
 #include "atomic_file.hpp"
 #include "json.hpp"
+#include "peak_memory.hpp"
 #include "provenance.hpp"
 #include "run_folder.hpp"
 #include "run_tables.hpp"
@@ -46,8 +47,7 @@ void normalised_json(Json& j, const std::string& key, const Normalised& n) {
       .end_object();
 }
 
-std::string state_summary(const Scene& sc, const State& s, const StateRecord& rec, const std::vector<std::string>& effects,
-                          long neighbour_builds) {
+std::string state_summary(const Scene& sc, const State& s, const StateRecord& rec, const FinishedState& f) {
   const StateResult& r = rec.result;
   const MeanShape& ms = rec.mean;
   const ConsistencySummary cs = summarise_consistency(r.final);
@@ -56,7 +56,7 @@ std::string state_summary(const Scene& sc, const State& s, const StateRecord& re
   j.field("case", sc.name).field("case_file", sc.case_file).field("material", sc.material.name);
   j.field("scene", sc.scene_kind).field("wall_particles_per_side", sc.layout.per_side);
   j.begin_array("effects");
-  for (const auto& e : effects) j.item(e);
+  for (const auto& e : f.effects) j.item(e);
   j.end_array();
   j.field("particles", s.p.size()).field("fluid_particles", s.n_fluid()).field("wall_particles", s.n_wall());
   j.field("cells", static_cast<long>(s.cells.size()));
@@ -112,7 +112,15 @@ std::string state_summary(const Scene& sc, const State& s, const StateRecord& re
       .field("stability_limit_s", r.dt_limit)
       .field("limited_by", r.dt_limiter)
       .end_object();
-  j.field("neighbour_list_builds", neighbour_builds);
+  j.field("neighbour_list_builds", f.neighbour_builds);
+  // What the state cost against what the loader estimated for the case (the
+  // estimate is of the set-up; docs/case-files.md). The peak is the process's.
+  j.begin_object("memory")
+      .field("estimated_MiB", sc.size.bytes / (1024.0 * 1024.0))
+      .field("estimated_neighbour_entries", sc.size.pairs)
+      .field("neighbour_list_entries", f.neighbour_entries)
+      .field("peak_rss_MiB", peak_rss_mib())
+      .end_object();
   // Nothing unstable is reported as a result: an unstable state has its
   // diagnostic, unstable.xyz and last_good.xyz, and no measured blocks.
   if (r.diag.unstable) {
@@ -235,7 +243,7 @@ void RunFolderWriter::state_done(const FinishedState& f) {
     atomic_write(base + "final.xyz", snapshot_extxyz(s, tag_));
     atomic_write(base + "final.vtk", snapshot_vtk(s, tag_));
   }
-  atomic_write(base + "summary.json", state_summary(sc_, s, rec, f.effects, f.neighbour_builds));
+  atomic_write(base + "summary.json", state_summary(sc_, s, rec, f));
   sweep_ += sweep_row(rec, s);
   // Rewritten after every state: a long sweep shows what it has so far.
   atomic_write(out_ + "/sweep.csv", sweep_);

@@ -6,17 +6,21 @@
 namespace drycell {
 
 namespace {
-// Bytes a particle costs in a run besides its neighbour lists: its fields, the
-// copies the sweep keeps (fresh reference, last good state for the guard,
-// checkpoint) and the measurement scratch. Calibrated on peak RSS (December
-// 2026): a 20 x 20-cell tissue at 16 a side, 267,000 particles, 248 MB
-// (estimate 251 MiB); the 39-cell paper tissue, 26,000 particles, 31 MB.
-constexpr double kBytesPerParticle = 600;
-// Per neighbour-list entry: partner index, SPH partner, kernel factor and
-// (since 0942194) the pair's distance, which fluid_cohesion reads. A dried
-// state keeps more entries than this counts (its walls and fluid pack closer
-// inside lists of the set-up cut-offs): the 39-cell paper tissue peaked at
-// 37 MB fresh and 61 MB in its 0.6 state (2026-12-24).
+// Peak resident memory of a sweep = kBaseBytes + particles x kBytesPerParticle
+// + neighbour-list entries x kBytesPerPair. The peak is a dried state's
+// checkpoint: the run then holds the fresh reference, the running state, its
+// copy for the checkpoint and the checkpoint's bytes. Fitted (2026-12-24,
+// program with single-copy checkpoints) on each run's summary.json
+// `memory.peak_rss_MiB` in its first dried state, checkpointing every 1,000
+// steps: 39 cells at 6 a side 9.9 MiB (estimate 10.4), at 16 a side 42.2 MiB
+// (42.4), 161 cells at 16 a side 157.9 MiB (159); docs/case-files.md.
+constexpr double kBaseBytes = 5.0 * 1024 * 1024;  // the program and its libraries
+constexpr double kBytesPerParticle = 930;
+// Per neighbour-list entry: partner index, SPH partner, kernel factor and the
+// pair's distance (fluid_cohesion reads it). The estimate's entries are an
+// upper bound of the set-up's (test CaseLimits.TheEstimateMatchesTheSetUp)
+// and of a dried state's (the 39-cell paper tissue: 532,000 in its 0.8
+// state, 526,000 in 0.6, 624,000 estimated).
 constexpr double kBytesPerPair = 24;
 }  // namespace
 
@@ -32,7 +36,7 @@ SizeEstimate estimate_size(const Material& m, long per_side, double fluid_gap, d
   // Fluid partners lie within 2h plus the skin (0.3 h0): pi (2.3 h0/x0)^2 each.
   const double reach = 2.3 * m.h0_factor;
   e.pairs = e.particles * M_PI * reach * reach;
-  e.bytes = e.particles * kBytesPerParticle + e.pairs * kBytesPerPair;
+  e.bytes = kBaseBytes + e.particles * kBytesPerParticle + e.pairs * kBytesPerPair;
   return e;
 }
 

@@ -12,14 +12,14 @@ struct SizeEstimate {
   double cells = 0;      // cells in the tissue, pores removed
   double particles = 0;  // wall and fluid particles
   double pairs = 0;      // neighbour-list entries (full lists: i sees j and j sees i)
-  double bytes = 0;      // resident memory of a run
+  double bytes = 0;      // peak resident memory of a sweep (a dried state's checkpoint)
   std::string text() const;  // "N cells, N particles, N neighbour pairs, N MiB"
 };
 
 // Refused unless `--allow-large`: a run estimated above this much memory.
-// 4 GiB (about 4 million particles): a hundred times the largest library
-// case (the 39-cell paper tissue, ~26,000 particles, ~30 MiB), and what a
-// laptop can still hold.
+// 4 GiB (about 2.8 million particles): a hundred times the largest library
+// case (the 39-cell paper tissue, ~26,000 particles, ~42 MiB at its peak),
+// and what a laptop can still hold.
 constexpr double kDefaultMemoryLimit = 4.0 * 1024 * 1024 * 1024;
 // Refused always: the solver indexes particles and neighbour lists with
 // 32-bit ints, so neither may reach 2^31.

@@ -21,6 +21,12 @@ void Neighbours::configure(const NeighbourRequest& req, double skin) {
   x_built_.resize(2, 0);
 }
 
+long Neighbours::entries() const {
+  long n = 0;
+  for (int f = 0; f < kFamilies; ++f) n += pair_count(static_cast<Family>(f));
+  return n;
+}
+
 bool Neighbours::needs_rebuild(const State& s) const {
   if (x_built_.cols() != s.p.size()) return true;
   // A pair can close in by twice the largest displacement; a growing h eats

@@ -49,6 +49,8 @@ class Neighbours {
   double cutoff(Family f) const { return req_.cutoff[fi(f)]; }
   long builds() const { return builds_; }
   long pair_count(Family f) const { return has(f) ? static_cast<long>(idx_[fi(f)].size()) : 0; }
+  // Entries of every family's lists (each pair twice: the lists are full).
+  long entries() const;
 
   // SPH pairs of this step: the FluidFluid partners of i that lie within 2h
   // now, with their distance r and F = (1/r) dW/dr. The SPH effects and the

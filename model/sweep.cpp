@@ -99,7 +99,7 @@ SweepResult run_sweep(const SweepPlan& plan, State start, SweepObserver* obs, Sw
     if (resume->have_fresh) {
       at.fresh = resume->fresh;
       at.have_fresh = true;
-      fresh = measure_fresh(at.fresh, plan.effects_fresh);
+      fresh = measure_fresh(*at.fresh, plan.effects_fresh);
     }
     at.state = std::move(resume->state);
     k0 = static_cast<size_t>(resume->state_index);
@@ -120,6 +120,7 @@ SweepResult run_sweep(const SweepPlan& plan, State start, SweepObserver* obs, Sw
     // one the resume makes (its lists are rebuilt from the checkpointed
     // positions): at most one more per resume than an uninterrupted run.
     const long builds = sim.neighbours().builds() + builds_before;
+    const long entries = sim.neighbours().entries();
     at.state = std::move(sim.state());
     // Order that bit-for-bit resume depends on: the fresh metrics are this
     // state's final measurement, taken before record_fresh_reference changes
@@ -129,13 +130,13 @@ SweepResult run_sweep(const SweepPlan& plan, State start, SweepObserver* obs, Sw
     if (k == 0) {
       fresh = rec.result.final;
       record_fresh_reference(at.state);
-      if (plan.run.checkpoint_interval > 0) at.fresh = at.state, at.have_fresh = true;
+      if (plan.run.checkpoint_interval > 0) at.fresh = std::make_shared<const State>(at.state), at.have_fresh = true;
     }
     rec.all = normalise(rec.result.final, fresh, at.state, false);
     rec.interior = normalise(rec.result.final, fresh, at.state, true);
     rec.mean = mean_shape(rec.result.final);
     tissue_ratios(rec, fresh);
-    o.state_done({static_cast<int>(k), rec, at.state, effects, builds, k == 0 ? nullptr : &fresh});
+    o.state_done({static_cast<int>(k), rec, at.state, effects, builds, entries, k == 0 ? nullptr : &fresh});
     out.all_equilibrium = out.all_equilibrium && rec.result.equilibrium;
     const bool failed = !rec.result.equilibrium;
     at.done.push_back(brief_of(rec));

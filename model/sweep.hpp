@@ -5,6 +5,7 @@
 // is normalised against. run_sweep chooses each state's effect list and ramp,
 // applies the stop rule and reports through a SweepObserver; it writes no
 // file (the run folder: io/run_writer.hpp; the command: driver/run.hpp).
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -57,7 +58,9 @@ struct SweepPosition {
   double x_prev = 1;              // the state it dries from
   std::vector<StateBrief> done;   // the states finished before it
   bool have_fresh = false;        // false only while the fresh state itself runs
-  State fresh;                    // the fresh equilibrium (reference for normalising)
+  // The fresh equilibrium (reference for normalising); shared, never changed
+  // once made, so a checkpoint's position does not copy it.
+  std::shared_ptr<const State> fresh;
   State state;                    // the state being run, at the checkpoint
   RunProgress progress;
   long neighbour_builds = 0;      // neighbour-list builds of this state so far
@@ -70,6 +73,7 @@ struct FinishedState {
   const State& state;                       // its final particles and cells
   const std::vector<std::string>& effects;  // the list it ran
   long neighbour_builds = 0;                // over the whole state, resumes included
+  long neighbour_entries = 0;               // list entries at its end (what its lists cost)
   const SystemMetrics* fresh = nullptr;     // the reference it was normalised against; null for the fresh state
 };
 

@@ -43,7 +43,8 @@ add_executable(drycell_tests
   test_settle.cpp
   test_adaptive_ramp.cpp
 )
-target_link_libraries(drycell_tests PRIVATE drycell_driver drycell_validation drycell_accuracy drycell_study GTest::gtest_main)
+target_link_libraries(drycell_tests PRIVATE drycell_driver drycell_validation drycell_accuracy drycell_study GTest::gtest_main
+                      nlohmann_json::nlohmann_json)
 target_compile_definitions(drycell_tests PRIVATE
   DRYCELL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   DRYCELL_BINARY="$<TARGET_FILE:drycell>")

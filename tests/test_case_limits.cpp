@@ -177,12 +177,22 @@ TEST_F(CaseLimits, AllowLargeLiftsTheMemoryLimitOnly) {
 
 TEST_F(CaseLimits, TheEstimateMatchesTheSetUp) {
   // Within 15 % of the particles build_state makes (the fluid lattice's edge is rounded).
+  // The neighbour-list entries are an upper bound on the set-up's lists (the
+  // estimate gives every particle a full disc of fluid partners; walls and
+  // particles near them have fewer): measured 1.5x at 16 a side, 2.0-2.1x at
+  // 6-8 a side, where more of the fluid lies near a wall.
   for (const char* c : {"cases/turgor/single_cell/apple_fresh_turgor_coarse.toml", "cases/turgor/tissue/apple_mini_turgor_quick.toml",
-                        "cases/turgor/tissue/apple_dense_turgor_paper.toml", "cases/turgor/single_cell/apple_fresh_turgor_paper.toml"}) {
+                        "cases/turgor/tissue/apple_dense_turgor_paper.toml", "cases/turgor/single_cell/apple_fresh_turgor_paper.toml",
+                        "cases/tissue/apple_dense_paper.toml", "cases/tissue/grape_porous20_quick.toml"}) {
     const Scene sc = load_scene(test::source_path(c));
     const State s = scene_start_state(sc);
     EXPECT_NEAR(sc.size.particles / s.p.size(), 1.0, 0.15) << c;
     EXPECT_EQ(sc.size.cells, static_cast<double>(s.cells.size())) << c;
+    Simulation sim(s, sweep_plan(sc).effects_fresh);
+    sim.refresh_neighbours();
+    const double entries = static_cast<double>(sim.neighbours().entries());
+    EXPECT_GE(sc.size.pairs, entries) << c;
+    EXPECT_LE(sc.size.pairs, 2.5 * entries) << c;
   }
 }
 

@@ -220,7 +220,7 @@ TEST(Checkpoint, AnotherProgramsCheckpointIsRefused) {
   EXPECT_EQ(ck.revision, program_identity());
   EXPECT_NE(ck.revision.find(build_flags()), std::string::npos);
   ck.revision = git_revision() + " built GNU 12.2.0 Debug: -O0";
-  write_checkpoint(path, ck);
+  write_checkpoint(path, ck, ck.sweep, ck.sweep_csv, ck.series_csv);
   try {
     read_checkpoint(path, sc, scene_start_state(sc));
     ADD_FAILURE() << "a checkpoint of another build was accepted";

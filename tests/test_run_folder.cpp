@@ -13,6 +13,7 @@
 #include "case_text.hpp"
 #include "helpers.hpp"
 #include "io/run_folder.hpp"
+#include <nlohmann/json.hpp>
 
 namespace drycell {
 namespace {
@@ -83,6 +84,16 @@ TEST_F(RunFolder, ASecondRunIntoAFolderInUseIsRefused) {
   const Cli r = drycell(run_args(c, out), dir_ / "err.txt");
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_TRUE(fs::exists(out / "state_1.00" / "summary.json"));
+  // Each state says what it cost beside the loader's estimate: its lists'
+  // entries and the process's peak memory (a few MiB at least: the program).
+  for (const char* st : {"state_1.00", "state_0.60"}) {
+    const auto j = nlohmann::json::parse(test::read_text(out / st / "summary.json"));
+    const auto& m = j.at("memory");
+    EXPECT_GT(m.at("neighbour_list_entries").get<long>(), 0) << st;
+    EXPECT_GT(m.at("estimated_neighbour_entries").get<double>(), 0) << st;
+    EXPECT_GT(m.at("estimated_MiB").get<double>(), 0) << st;
+    EXPECT_GT(m.at("peak_rss_MiB").get<double>(), 1.0) << st;
+  }
 }
 
 TEST_F(RunFolder, KillNineLeavesNoStaleLock) {
