@@ -28,12 +28,14 @@ int cmd_run(const std::string& case_path, std::string out, int threads, bool qui
   Scene sc = load_scene(case_path, lopt);
   // A profile may run only the upper part of a sweep (the states are run in
   // order, each from the previous one's equilibrium, so a prefix is exact).
+  const std::vector<double> listed_states = sc.states;
   if (lowest > 0) std::erase_if(sc.states, [&](double x) { return x < lowest - 1e-9; });
   if (threads > 0) omp_set_num_threads(threads);
   if (out.empty()) out = "runs/" + sc.name;
   RunOptions opt;
   opt.out_dir = out;
   opt.resume = resume;
+  opt.more_states = sc.states.size() < listed_states.size();
   const bool tty = !quiet && isatty(fileno(stderr));
   auto last = std::chrono::steady_clock::now();
   if (tty) {
@@ -58,6 +60,10 @@ int cmd_run(const std::string& case_path, std::string out, int threads, bool qui
         std::printf("; A/A0 %.4f P/P0 %.4f measured X/X0 %.3f\n", r.all.A, r.all.P, r.all.x_measured);
     }
     std::printf("results in %s\n", out.c_str());
+    if (opt.more_states && res.next)
+      std::printf("%s/checkpoint.bin is at the start of X/X0=%.2f: `drycell run %s --resume` with a lower "
+                  "--lowest-state (or none) goes on from there\n",
+                  out.c_str(), listed_states[sc.states.size()], case_path.c_str());
   }
   for (const auto& r : res.states)
     if (r.result.diag.unstable) std::fprintf(stderr, "drycell: unstable: %s\n", r.result.diag.message.c_str());

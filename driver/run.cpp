@@ -30,9 +30,13 @@ class DriverObserver final : public SweepObserver {
   void unstable(const State& good, const Diagnostic& d) override { folder_.unstable(good, d); }
   void state_done(const FinishedState& f) override { folder_.state_done(f); }
   void checkpoint(const SweepPosition& at) override {
-    const CheckpointHead head{sc_.name, digest_, program_identity()};
-    write_checkpoint(path_, head, at, folder_.sweep_csv(), folder_.series_csv());
+    write(at);
     if (opt_.stop_after_checkpoints > 0 && ++written_ == opt_.stop_after_checkpoints) throw SweepInterrupted();
+  }
+  void write(const SweepPosition& at) const {
+    const CheckpointHead head{sc_.name, digest_, program_identity()};
+    // At a state's start the running state has no series yet.
+    write_checkpoint(path_, head, at, folder_.sweep_csv(), at.at_state_start ? std::string() : folder_.series_csv());
   }
   const std::string& path() const { return path_; }
 
@@ -64,8 +68,12 @@ SweepResult run_scene(const Scene& sc, const RunOptions& opt) {
   } else {
     res = run_sweep(sweep_plan(sc), std::move(start), &obs);
   }
-  // The sweep is over: nothing is left to resume.
-  fs::remove(obs.path());
+  // The sweep is over: nothing is left to resume, unless the case has
+  // states below this run's, which a later --resume may go on to.
+  if (opt.more_states && res.next)
+    obs.write(*res.next);
+  else
+    fs::remove(obs.path());
   folder.write_summary(res);
   return res;
 }

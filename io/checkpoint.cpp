@@ -1,6 +1,7 @@
 #include "checkpoint.hpp"
 
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <memory>
 #include <stdexcept>
@@ -14,8 +15,9 @@ namespace {
 
 // Version 2 adds the checksum and the neighbour-list build count; version 3
 // drops the finished states' folder names (state_folder_name gives them);
-// version 4 adds each cell's adaptive-ramp wait.
-constexpr char kMagic[8] = {'D', 'R', 'Y', 'C', 'K', 'P', 'T', '4'};
+// version 4 adds each cell's adaptive-ramp wait; version 5 the checkpoint at
+// a state's start (a sweep cut short by --lowest-state).
+constexpr char kMagic[8] = {'D', 'R', 'Y', 'C', 'K', 'P', 'T', '5'};
 
 // Saving and loading go through the same field lists below (state_fields,
 // checkpoint_fields), once with Out and once with In: a field added there is
@@ -181,6 +183,7 @@ void checkpoint_fields(A& a, P& sw, S& sweep_csv, S& series_csv, const State* ba
   a.pod(g.dt_min), a.pod(g.dt_max), a.pod(g.wall_before), a.vec(g.detector);
   a.str(series_csv);
   a.template as<std::int64_t>(sw.neighbour_builds);
+  a.template as<std::uint8_t>(sw.at_state_start);
 }
 
 }  // namespace
@@ -229,8 +232,16 @@ SweepCheckpoint read_checkpoint(const std::string& path, const Scene& sc, const 
                              "; a resumed run would not match an uninterrupted one");
   checkpoint_fields(in, ck.sweep, ck.sweep_csv, ck.series_csv, &base);
   const int k = ck.sweep.state_index;
-  if (k < 0 || k >= static_cast<int>(sc.states.size()) || !in.at_end())
-    throw std::runtime_error(path + ": inconsistent checkpoint (state index or trailing bytes)");
+  if (!in.at_end()) throw std::runtime_error(path + ": inconsistent checkpoint (trailing bytes)");
+  if (ck.sweep.at_state_start && k >= static_cast<int>(sc.states.size())) {
+    char last[32];
+    std::snprintf(last, sizeof last, "%.3g", ck.sweep.x_prev);
+    throw std::runtime_error(path + ": the sweep has run every state this run lists (the last, X/X0 " + last +
+                             "); a lower --lowest-state continues it");
+  }
+  if (k < 0 || k >= static_cast<int>(sc.states.size()))
+    throw std::runtime_error(path + ": inconsistent checkpoint (state index " + std::to_string(k) + " of " +
+                             std::to_string(sc.states.size()) + " states)");
   return ck;
 }
 

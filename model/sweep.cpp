@@ -104,10 +104,13 @@ SweepResult run_sweep(const SweepPlan& plan, State start, SweepObserver* obs, Sw
     at.state = std::move(resume->state);
     k0 = static_cast<size_t>(resume->state_index);
   }
+  bool completed = true;
   for (size_t k = k0; k < plan.states.size(); ++k) {
     const double x = plan.states[k];
     const auto& effects = plan.effects_at(x);
-    const bool resuming = resume && k == k0;
+    // A checkpoint inside this state (not one at its start, which a sweep
+    // cut short by --lowest-state leaves): its progress, builds and series go on.
+    const bool resuming = resume && k == k0 && !resume->at_state_start;
     at.state_index = static_cast<int>(k);
     o.state_begin(static_cast<int>(k), x, resuming);
     Simulation sim(std::move(at.state), effects);
@@ -141,8 +144,20 @@ SweepResult run_sweep(const SweepPlan& plan, State start, SweepObserver* obs, Sw
     const bool failed = !rec.result.equilibrium;
     at.done.push_back(brief_of(rec));
     out.states.push_back(std::move(rec));
-    if (failed && (plan.stop_on_failure || k == 0)) break;  // no fresh reference, no dried states
+    if (failed && (plan.stop_on_failure || k == 0)) {  // no fresh reference, no dried states
+      completed = false;
+      break;
+    }
     at.x_prev = x;
+  }
+  // Every state ran: where a sweep of more states would go on (the state
+  // after the last one, from its end), if the fresh reference was kept.
+  if (completed && at.have_fresh) {
+    at.state_index = static_cast<int>(plan.states.size());
+    at.progress = RunProgress{};
+    at.neighbour_builds = 0;
+    at.at_state_start = true;
+    out.next = std::move(at);
   }
   out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;

@@ -6,6 +6,7 @@
 // applies the stop rule and reports through a SweepObserver; it writes no
 // file (the run folder: io/run_writer.hpp; the command: driver/run.hpp).
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,9 @@ struct SweepPosition {
   State state;                    // the state being run, at the checkpoint
   RunProgress progress;
   long neighbour_builds = 0;      // neighbour-list builds of this state so far
+  // At the start of state `state_index`, before its first step (`state` the
+  // previous state's end): where a sweep cut short by --lowest-state stopped.
+  bool at_state_start = false;
 };
 
 // A state that just finished, for the observer.
@@ -96,6 +100,10 @@ struct SweepResult {
   std::vector<StateRecord> states;  // resumed: the states finished before, from their briefs
   bool all_equilibrium = true;
   double wall_time = 0;  // s in run_sweep
+  // Every planned state ran and the fresh reference was kept ([run]
+  // checkpoint_interval > 0): the position at the start of the state after
+  // the last, so a plan with more states continues exactly as one sweep.
+  std::optional<SweepPosition> next;
 };
 
 // Runs plan.states from `start` (the set-up state), or from `resume` (a

@@ -140,6 +140,52 @@ void expect_resume_equal(const Scene& sc, int stops, const std::string& tag, boo
   fs::remove_all(root);
 }
 
+// A sweep cut short by --lowest-state (RunOptions::more_states) leaves a
+// checkpoint at the next state's start; resumed with the case's lower states
+// it goes on as one sweep, bit for bit: the paper tissues are run to 0.6
+// first and on to 0.01 later without redoing hours.
+TEST(Checkpoint, ASweepCutShortGoesOnAsOne) {
+  Scene sc = small_sweep();
+  sc.states = {1.0, 0.8, 0.6};
+  const fs::path root = test::fresh_temp_dir("drycell_ckpt_extend");
+  const SweepResult whole = test::run_scene_in(sc, root / "whole");
+  ASSERT_EQ(whole.states.size(), 3u);
+
+  Scene upper = sc;
+  upper.states = {1.0, 0.8};
+  RunOptions cut;
+  cut.out_dir = (root / "cut").string();
+  cut.more_states = true;
+  EXPECT_EQ(run_scene(upper, cut).states.size(), 2u);
+  ASSERT_TRUE(fs::exists(root / "cut" / "checkpoint.bin")) << "no checkpoint left to go on from";
+  EXPECT_FALSE(fs::exists(root / "cut" / "state_0.60"));
+  {
+    const SweepCheckpoint ck = read_checkpoint((root / "cut" / "checkpoint.bin").string(), sc, scene_start_state(sc));
+    EXPECT_TRUE(ck.sweep.at_state_start);
+    EXPECT_EQ(ck.sweep.state_index, 2);
+    EXPECT_EQ(ck.sweep.done.size(), 2u);
+  }
+  // With no state left to run, a resume says so (and leaves the checkpoint).
+  cut.resume = true;
+  try {
+    run_scene(upper, cut);
+    ADD_FAILURE() << "a resume with no state left to run went ahead";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("a lower --lowest-state continues it"), std::string::npos) << e.what();
+  }
+  ASSERT_TRUE(fs::exists(root / "cut" / "checkpoint.bin"));
+
+  cut.more_states = false;
+  const SweepResult b = run_scene(sc, cut);
+  ASSERT_EQ(b.states.size(), 3u);
+  EXPECT_FALSE(fs::exists(root / "cut" / "checkpoint.bin")) << "a finished sweep leaves no checkpoint";
+  EXPECT_EQ(sweep_without_wall_time(root / "whole" / "sweep.csv"), sweep_without_wall_time(root / "cut" / "sweep.csv"));
+  for (const char* st : {"state_1.00", "state_0.80", "state_0.60"})
+    for (const char* f : {"timeseries.csv", "final.xyz", "cells.csv"})
+      EXPECT_EQ(read(root / "whole" / st / f), read(root / "cut" / st / f)) << st << "/" << f;
+  fs::remove_all(root);
+}
+
 // Stop 1: inside the fresh state. Stop 4 (2800 steps): inside the dried state
 // when the fresh one ends sooner (asserted, so the case really covers it).
 INSTANTIATE_TEST_SUITE_P(StopPoints, Checkpoint, ::testing::Values(1, 4));

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <thread>
 
@@ -94,6 +95,33 @@ TEST_F(RunFolder, ASecondRunIntoAFolderInUseIsRefused) {
     EXPECT_GT(m.at("estimated_MiB").get<double>(), 0) << st;
     EXPECT_GT(m.at("peak_rss_MiB").get<double>(), 1.0) << st;
   }
+}
+
+// `--lowest-state` above the case's lowest leaves the checkpoint at the next
+// state's start and says how to go on; `--resume` with the case's states runs
+// the rest (test Checkpoint.ASweepCutShortGoesOnAsOne: as one sweep, bit for bit).
+TEST_F(RunFolder, ACutShortSweepLeavesItsNextStart) {
+  const fs::path c = write_case("cut.toml", set_line(base_, "max_steps", "max_steps = 3000\ncheckpoint_interval = 500"));
+  const fs::path out = dir_ / "out";
+  const std::string line = std::string("'") + DRYCELL_BINARY + "' run '" + c.string() + "' --threads 1 --out '" +
+                           out.string() + "' --lowest-state 1 2> /dev/null";
+  FILE* pipe = popen(line.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string said;
+  for (char buf[512]; std::fgets(buf, sizeof buf, pipe);) said += buf;
+  EXPECT_EQ(WEXITSTATUS(pclose(pipe)), 0) << said;
+  EXPECT_TRUE(fs::exists(out / "checkpoint.bin"));
+  EXPECT_NE(said.find("checkpoint.bin is at the start of X/X0=0.60"), std::string::npos) << said;
+  // The same states again: nothing left to run, one line naming the file.
+  Cli again = drycell(run_args(c, out, " --lowest-state 1 --resume"), dir_ / "err.txt");
+  EXPECT_EQ(again.status, 2) << again.err;
+  EXPECT_EQ(lines(again.err), 1) << again.err;
+  EXPECT_NE(again.err.find("a lower --lowest-state continues it"), std::string::npos) << again.err;
+  // Every state: the dried one runs (exit 1: it ends by max_steps), the checkpoint goes.
+  Cli rest = drycell(run_args(c, out, " --resume"), dir_ / "err.txt");
+  EXPECT_EQ(rest.status, 1) << rest.err;
+  EXPECT_TRUE(fs::exists(out / "state_0.60" / "summary.json"));
+  EXPECT_FALSE(fs::exists(out / "checkpoint.bin"));
 }
 
 TEST_F(RunFolder, KillNineLeavesNoStaleLock) {
