@@ -173,6 +173,9 @@ TEST(ReportData, StabilityMapChoosesOtherProfilesByCaseMetadata) {
   std::ofstream(root / "runs" / "validation" / "other" / "first" / "input.key")
       << drycell::validation::input_key(dense, drycell::load_scene(dense).material_file, program)
       << " lowest_state 0.300000";
+  // Finished, cut short by --lowest-state: its checkpoint at the next state
+  // beside its key does not make it unfinished.
+  std::ofstream(root / "runs" / "validation" / "other" / "first" / "checkpoint.bin") << "x";
   got.clear();
   for (const auto& [r, src] : stability_runs({}, root.string(), "smoke", program)) got.push_back(r.name + " " + src);
   EXPECT_EQ(got, (std::vector<std::string>{"first other", "second other (unfinished) (stale)"}));
@@ -183,6 +186,7 @@ TEST(ReportData, StabilityMapChoosesOtherProfilesByCaseMetadata) {
   // A run under way (its partial key, today's): its sweep.csv counts only if
   // written after the key, not an earlier run's left beside it.
   const fs::path first = root / "runs" / "validation" / "other" / "first";
+  fs::remove(first / "checkpoint.bin");
   fs::remove(first / "input.key");
   std::ofstream(first / drycell::validation::kPartialKeyFile)
       << drycell::validation::input_key(dense, drycell::load_scene(dense).material_file, program);

@@ -113,7 +113,10 @@ std::vector<std::pair<CaseRun, std::string>> stability_runs(const std::vector<Ca
       for (const CaseRun* c : series) most = std::max(most, porosity_rank(*c));
       for (const CaseRun* c : series) {
         if (porosity_rank(*c) != 0 && porosity_rank(*c) != most) continue;
-        const bool running = fs::exists(c->folder + "/checkpoint.bin");  // still running, or stopped
+        // Still running, or stopped: a checkpoint and no key (the runner writes
+        // the key last). A finished run cut short by --lowest-state keeps a
+        // checkpoint at its next state's start beside its key.
+        const bool running = fs::exists(c->folder + "/checkpoint.bin") && !fs::exists(c->folder + "/input.key");
         const bool stale = !program.empty() && !inputs_current(*c, program);
         out.push_back({*c, prof.filename().string() + (running ? " (unfinished)" : "") + (stale ? " (stale)" : "")});
       }
