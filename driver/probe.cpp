@@ -82,9 +82,12 @@ ProbeResult probe_checkpoint(const Scene& sc, const ProbeOptions& opt) {
   res.x_over_x0 = x;
   res.first_step = sim.state().step;
   res.checkpoint_revision = ck.revision;
-  rc.max_steps = (res.first_step - at.progress.step0) + opt.steps;
+  // A checkpoint at a state's start (a sweep cut short by --lowest-state)
+  // has no progress in it: the state runs from its start.
+  const RunProgress* progress = at.at_state_start ? nullptr : &at.progress;
+  rc.max_steps = (progress ? res.first_step - at.progress.step0 : 0) + opt.steps;
   ProbeObserver obs(effects);
-  const StateResult r = run_state(sim, at.x_prev, x, plan.drying_at(x), rc, &obs, &at.progress);
+  const StateResult r = run_state(sim, at.x_prev, x, plan.drying_at(x), rc, &obs, progress);
   res.last_step = sim.state().step;
   res.rows = obs.rows();
   res.stop_reason = r.stop_reason + (r.diag.unstable ? " (" + r.diag.message + ")" : "");

@@ -198,5 +198,36 @@ TEST(Probe, RunsOnFromACheckpointAndLeavesItAsItWas) {
   }
 }
 
+// A checkpoint at a state's start (a sweep cut short by --lowest-state) has
+// no progress: the probe runs that state from its start, not from a zero dt.
+TEST(Probe, RunsAStateFromTheCheckpointAtItsStart) {
+  Scene sc = mini_dense();
+  sc.states = {1.0, 0.8};
+  sc.run.checkpoint_interval = 500;
+  sc.run.max_steps = 2000;
+  sc.run.eq.window = 2e-6, sc.run.eq.windows = 1;
+  sc.run.eq.pressure_tol = 1.0, sc.run.eq.mass_tol = 1.0, sc.run.eq.area_tol = 1.0, sc.run.eq.speed_tol = 100.0;
+  const fs::path dir = test::fresh_temp_dir("drycell_probe_start_test");
+  Scene upper = sc;
+  upper.states = {1.0};
+  RunOptions opt;
+  opt.out_dir = dir.string();
+  opt.more_states = true;
+  const SweepResult fresh = run_scene(upper, opt);
+  ASSERT_TRUE(fs::exists(dir / "checkpoint.bin"));
+  ProbeOptions po;
+  po.run_dir = dir.string();
+  po.steps = 300;
+  po.every = 100;
+  po.csv = (dir / "probe.csv").string();
+  const ProbeResult r = probe_checkpoint(sc, po);
+  EXPECT_EQ(r.x_over_x0, 0.8);
+  EXPECT_EQ(r.first_step, fresh.states[0].result.steps);
+  EXPECT_EQ(r.last_step, r.first_step + 300);
+  EXPECT_EQ(r.stop_reason, "max_steps");
+  EXPECT_FALSE(r.unstable);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace drycell
