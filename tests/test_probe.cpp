@@ -139,6 +139,16 @@ std::string read(const fs::path& p) {
   return o.str();
 }
 
+// 300 steps sampled every 100 from the checkpoint in `dir`.
+ProbeOptions probe_300_steps(const fs::path& dir) {
+  ProbeOptions po;
+  po.run_dir = dir.string();
+  po.steps = 300;
+  po.every = 100;
+  po.csv = (dir / "probe.csv").string();
+  return po;
+}
+
 TEST(Probe, RunsOnFromACheckpointAndLeavesItAsItWas) {
   Scene sc = mini_dense();
   sc.states = {1.0};
@@ -151,11 +161,7 @@ TEST(Probe, RunsOnFromACheckpointAndLeavesItAsItWas) {
   const std::string before = read(dir / "checkpoint.bin");
   ASSERT_FALSE(before.empty());
 
-  ProbeOptions po;
-  po.run_dir = dir.string();
-  po.steps = 300;
-  po.every = 100;
-  po.csv = (dir / "probe.csv").string();
+  ProbeOptions po = probe_300_steps(dir);
   const ProbeResult r = probe_checkpoint(sc, po);
   EXPECT_EQ(r.first_step, 1000);
   EXPECT_EQ(r.last_step, 1300);
@@ -215,11 +221,7 @@ TEST(Probe, RunsAStateFromTheCheckpointAtItsStart) {
   opt.more_states = true;
   const SweepResult fresh = run_scene(upper, opt);
   ASSERT_TRUE(fs::exists(dir / "checkpoint.bin"));
-  ProbeOptions po;
-  po.run_dir = dir.string();
-  po.steps = 300;
-  po.every = 100;
-  po.csv = (dir / "probe.csv").string();
+  const ProbeOptions po = probe_300_steps(dir);
   const ProbeResult r = probe_checkpoint(sc, po);
   EXPECT_EQ(r.x_over_x0, 0.8);
   EXPECT_EQ(r.first_step, fresh.states[0].result.steps);
