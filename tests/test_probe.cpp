@@ -90,9 +90,12 @@ class PowerIsMinusEnergyRate : public ::testing::TestWithParam<std::string> {};
 TEST_P(PowerIsMinusEnergyRate, AlongTheVelocities) {
   const std::string name = GetParam();
   Scene sc = mini_dense();
-  // The other law for the cell-cell contact (D35) runs in the place of A.22's.
-  if (name == "cell_cell_repulsion_segment")
-    std::replace(sc.effects_dried.begin(), sc.effects_dried.end(), std::string("cell_cell_repulsion"), name);
+  // The library lists one law for the cell-cell contact (D35); the other one
+  // runs in its place, so both laws are tested on the same tissue.
+  const std::vector<std::string> contacts = {"cell_cell_repulsion", "cell_cell_repulsion_segment"};
+  if (std::find(contacts.begin(), contacts.end(), name) != contacts.end())
+    for (const std::string& contact : contacts)
+      std::replace(sc.effects_dried.begin(), sc.effects_dried.end(), contact, name);
   Simulation sim = moving_tissue(sc);
   const EffectPower pw = effect_power(sim, sc.effects_dried, 1e-9);
   const auto at = std::find(pw.effects.begin(), pw.effects.end(), name);
@@ -174,7 +177,7 @@ TEST(Probe, RunsOnFromACheckpointAndLeavesItAsItWas) {
   std::string head, line;
   std::getline(csv, head);
   EXPECT_NE(head.find("pectin_wall_W"), std::string::npos);
-  EXPECT_NE(head.find("cell_cell_repulsion_fluid_W"), std::string::npos);
+  EXPECT_NE(head.find("cell_cell_repulsion_segment_fluid_W"), std::string::npos);  // the library's contact (D35)
   EXPECT_EQ(head.find("moisture_removal"), std::string::npos);  // not in the scene: no column
   long rows = 0;
   std::set<std::string> steps;

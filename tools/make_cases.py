@@ -47,7 +47,13 @@ SINGLE_EFFECTS = [
     "wall_fluid_attraction", "wall_wall_repulsion", "cell_height", "smoothing_length",
     "wall_contraction", "wall_drying", "osmotic_mass_transfer",
 ]
-TISSUE_EFFECTS = SINGLE_EFFECTS + ["pectin", "cell_cell_repulsion", "relaxation_damping"]
+# Cell-cell contact against the neighbour's wall line (D35), not eq. A.22's
+# particle pairs: pairs let two walls spaced wider than T_p nest by half a
+# spacing at no cost, and at quick resolution that band is lost as the tissue
+# dries; the paper-resolution tissues agree under both (docs/model-decisions.md
+# D35). Set "cell_cell_repulsion" to run the paper's eq. A.22.
+CELL_CONTACT = "cell_cell_repulsion_segment"
+TISSUE_EFFECTS = SINGLE_EFFECTS + ["pectin", CELL_CONTACT, "relaxation_damping"]
 
 # Removed interior cells (row-major slots of the 7-row 6/5/6/5/6/5/6
 # honeycomb, bottom row first): point-symmetric about the tissue centre,
@@ -312,7 +318,7 @@ def prescribed():
         # fold: the apple dense tissue took 323,000 steps (1.5e-3 s) at 0.4 on
         # the fixed ramp and 565,000 (2.6e-3 s) on the adaptive one as shipped:
         # the paper tissues' 5e-3 s, and 2e6 steps (paper: 4e6).
-        tissue_effects = PRESCRIBED_EFFECTS + ["pectin", "cell_cell_repulsion", "relaxation_damping"]
+        tissue_effects = PRESCRIBED_EFFECTS + ["pectin", CELL_CONTACT, "relaxation_damping"]
         for res in ("quick", "paper"):
             r = dict(TISSUE_RES[res], max_time="5e-3", max_steps=2000000 if res == "quick" else 4000000)
             # Every porosity level: the paper's porosity claims compare the
