@@ -15,7 +15,7 @@
 //   NeighbourBuild/<case>     configure + build of the lists every listed effect requests
 //   FluidPass/<case>          compute_rates with only the SPH fluid effects
 //   WallPass/<case>           compute_rates with only the wall effects
-//   TissuePass/<case>         compute_rates with only pectin + cell_cell_repulsion
+//   TissuePass/<case>         compute_rates with only pectin + the cell-cell contact
 //   Step/<case>               one full Simulation::step, every effect
 //   StepWithout/<effect>      the paper tissue step with that effect removed (1 thread)
 //   StepDried/<case>          the step of a dried state: the warmed fresh state
@@ -106,10 +106,11 @@ const std::vector<CaseSpec>& dried_cases() {
   return c;
 }
 
-// Candidate replacements, timed on every tissue (issue 13: whether D35 can
-// become the library's contact law depends on what it costs per step too).
+// Other laws for an effect the library lists, timed on every tissue: since
+// 2026-12-25 the library's contact is the wall line (D35), and the paper's
+// eq. A.22 between wall particles is the one a user may swap back in.
 const std::vector<std::pair<std::string, std::string>> kSwaps = {
-    {"cell_cell_repulsion", "cell_cell_repulsion_segment"},
+    {"cell_cell_repulsion_segment", "cell_cell_repulsion"},
 };
 
 // The passes time the registry's groups (model/registry.cpp), each as far as the case lists them.
