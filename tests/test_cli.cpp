@@ -188,6 +188,31 @@ TEST(Cli, RunnerRefusesTwoCasesOfOneName) {
   fs::remove_all(dir);
 }
 
+// A worker decides how to start a case under the folder's lock, just before
+// it runs: a second runner that finished the case after this one first looked
+// (two profiles side by side) leaves results this one takes, not re-runs.
+TEST(Cli, RunnerStartsAFolderByWhatItHoldsNow) {
+  const fs::path dir = test::fresh_temp_dir("runner_folder_start");
+  fs::create_directories(dir);
+  const std::string f = dir.string();
+  // Finished by this key: reused, nothing touched.
+  test::write_text(dir / "sweep.csv", "x\n");
+  test::write_text(dir / "input.key", "key A");
+  EXPECT_EQ(validation::start_run_folder(f, "key A"), validation::FolderStart::Reuse);
+  EXPECT_EQ(test::read_text(dir / "input.key"), "key A");
+  EXPECT_FALSE(fs::exists(dir / validation::kPartialKeyFile));
+  // Finished by other inputs: started afresh, the old key gone, the new one partial.
+  EXPECT_EQ(validation::start_run_folder(f, "key B"), validation::FolderStart::Fresh);
+  EXPECT_FALSE(fs::exists(dir / "input.key"));
+  EXPECT_EQ(test::read_text(dir / validation::kPartialKeyFile), "key B");
+  // Interrupted with a checkpoint under this key: continued; under another: afresh.
+  test::write_text(dir / "checkpoint.bin", "c");
+  EXPECT_EQ(validation::start_run_folder(f, "key B"), validation::FolderStart::Resume);
+  EXPECT_EQ(validation::start_run_folder(f, "key C"), validation::FolderStart::Fresh);
+  EXPECT_EQ(test::read_text(dir / validation::kPartialKeyFile), "key C");
+  fs::remove_all(dir);
+}
+
 // A folder name with a single quote in it (it's) runs like any other: the
 // runner quotes every word it hands the shell.
 TEST(Cli, RunnerRunsFromAPathWithAQuote) {

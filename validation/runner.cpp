@@ -69,6 +69,14 @@ bool run_resumable(const std::string& folder, const std::string& key) {
   return fs::exists(folder + "/checkpoint.bin") && fs::exists(partial) && read_file(partial) == key;
 }
 
+FolderStart start_run_folder(const std::string& folder, const std::string& key) {
+  if (results_current(folder, key)) return FolderStart::Reuse;
+  if (run_resumable(folder, key)) return FolderStart::Resume;
+  fs::remove(folder + "/input.key");
+  atomic_write(folder + "/" + kPartialKeyFile, key);
+  return FolderStart::Fresh;
+}
+
 std::string drycell_command(const RunnerOptions& opt, const std::string& case_path, const std::string& folder,
                             int threads) {
   return quote(opt.drycell) + " run " + quote(case_path) + " --out " + quote(folder) + " --threads " +
@@ -115,23 +123,28 @@ void run_cases(std::vector<CaseRun>& runs, const RunnerOptions& opt) {
       // (clear_run_results), so a runner never empties a folder another
       // drycell is writing (that run is refused instead, exit 2).
       fs::create_directories(r.folder);
-      bool resume = false;
+      FolderStart start = FolderStart::Fresh;
       try {
         // Nothing in a folder another drycell is writing is touched (its log,
         // its keys): the folder's lock, held while the keys change and let go
         // just before drycell takes it.
         RunFolderLock in_use(r.folder);
-        resume = run_resumable(r.folder, keys[k]);
-        if (!resume) {
-          fs::remove(r.folder + "/input.key");
-          atomic_write(r.folder + "/" + kPartialKeyFile, keys[k]);
-        }
+        start = start_run_folder(r.folder, keys[k]);
       } catch (const std::runtime_error& e) {
         r.exit_code = 2;
         std::lock_guard<std::mutex> lock(io);
         std::fprintf(stderr, "validate: %-28s not run: %s\n", r.name.c_str(), e.what());
         continue;
       }
+      if (start == FolderStart::Reuse) {
+        // Another runner finished this case since the look at the start
+        // (a second profile beside this one): its results are this key's.
+        r.reused = true;
+        std::lock_guard<std::mutex> lock(io);
+        std::fprintf(stderr, "validate: %-28s finished meanwhile by another run: reused\n", r.name.c_str());
+        continue;
+      }
+      const bool resume = start == FolderStart::Resume;
       r.resumed = resume;
       const std::string cmd = drycell_command(opt, opt.root + "/" + r.case_file, r.folder, 1) +
                               (resume ? " --resume >> " : " > ") + quote(r.folder + "/log.txt") + " 2>&1";

@@ -38,6 +38,12 @@ bool results_current(const std::string& folder, const std::string& key);
 // run) and the checkpoint it left ([run] checkpoint_interval). A run started
 // with other inputs, or killed before its first checkpoint, starts again.
 bool run_resumable(const std::string& folder, const std::string& key);
+// How a worker starts a case in FOLDER, decided under the folder's lock just
+// before it runs (another runner may have finished or started the case since
+// run_cases first looked): Reuse its finished results, Resume its checkpoint,
+// or Fresh: the finished key removed and the partial one written.
+enum class FolderStart { Reuse, Resume, Fresh };
+FolderStart start_run_folder(const std::string& folder, const std::string& key);
 // A word for sh: single-quoted, a ' inside written '\'' (a path may hold one).
 std::string shell_quote(const std::string& s);
 // The command that runs one case into FOLDER (no redirection). Every engine
