@@ -40,6 +40,13 @@ TISSUE_RES = {
 # pectin springs: nothing in the paper's force set damps a cell's rigid
 # motion), so their cases add relaxation damping (docs/model-decisions.md D13).
 RELAXATION_TIME = "1e-5"
+# The turgor-controlled mini tissue (6 wall particles a side) takes twice the
+# damping: without its pore (the dense variant a study plans from it) it keeps
+# a limit cycle at 1e-5 under the wall-line contact (D35) - the double walls
+# flap, the SPH pressure feeding them +3e-6 W net, wall drift 1.0-1.6 x the
+# 2 mm/s tolerance for 250,000 steps, no equilibrium by max_time; at 5e-6 it
+# settles in 39,000 steps (docs/stability.md, "The mini tissue's limit cycle").
+MINI_TURGOR_RELAXATION_TIME = "5e-6"
 
 SINGLE_EFFECTS = [
     "continuity", "equation_of_state", "pressure_force", "viscous_force",
@@ -223,7 +230,7 @@ turgor_exponent = 1.0
 ramp_time = 2e-5
 on_failure = "stop"
 
-{run_block(r, RELAXATION_TIME, turgor=True)}
+{run_block(r, MINI_TURGOR_RELAXATION_TIME, turgor=True)}
 {effects_block(TISSUE_EFFECTS)}""")
 
 
