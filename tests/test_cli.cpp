@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "case_text.hpp"
 #include "helpers.hpp"
@@ -210,6 +213,70 @@ TEST(Cli, RunnerStartsAFolderByWhatItHoldsNow) {
   EXPECT_EQ(validation::start_run_folder(f, "key B"), validation::FolderStart::Resume);
   EXPECT_EQ(validation::start_run_folder(f, "key C"), validation::FolderStart::Fresh);
   EXPECT_EQ(test::read_text(dir / validation::kPartialKeyFile), "key C");
+  fs::remove_all(dir);
+}
+
+// A deeper profile goes on from a shallower one's sweep of the same case
+// (`make validate` runs the library to 0.3, PROFILE=stability to 0.01): the
+// quick run's results and its checkpoint at the first state it left out are
+// copied in, and the result is the one sweep's, bit for bit but the wall time.
+TEST(Cli, RunnerContinuesAShallowerProfilesSweep) {
+  const fs::path dir = test::fresh_temp_dir("runner_shallower");
+  write_cell_case(dir, "a.toml");
+  // A cut-short sweep leaves its checkpoint only with checkpoint_interval > 0.
+  test::write_text(dir / "cases/a.toml", test::edit(test::read_text(dir / "cases/a.toml"), "[run]\n",
+                                                    "[run]\ncheckpoint_interval = 1000000\n"));
+  validation::RunnerOptions ro = runner_rooted_at(dir);
+  auto run = [&](const fs::path& runs_dir, double lowest) {
+    ro.runs_dir = runs_dir.string();
+    ro.lowest_state = lowest;
+    std::vector<validation::CaseRun> runs(1);
+    runs[0].case_file = "cases/a.toml";
+    validation::run_cases(runs, ro);
+    EXPECT_EQ(runs[0].exit_code, 0);
+    return runs[0];
+  };
+  const std::string name = "apple_x03_turgor_coarse";
+  const fs::path shallow = dir / "runs/shallow" / name, deep = dir / "runs/deep" / name, alone = dir / "alone/runs" / name;
+  EXPECT_EQ(run(dir / "runs/shallow", 0.5).states.size(), 1u);
+  ASSERT_TRUE(fs::exists(shallow / "checkpoint.bin"));
+  const std::string donor_key = test::read_text(shallow / "input.key");
+  const std::string donor_checkpoint = test::read_text(shallow / "checkpoint.bin");
+
+  const validation::CaseRun d = run(dir / "runs/deep", 0);
+  EXPECT_TRUE(d.resumed);
+  EXPECT_EQ(d.states.size(), 2u);
+  EXPECT_EQ(test::read_text(shallow / "input.key"), donor_key);  // the donor is left as it was
+  EXPECT_EQ(test::read_text(shallow / "checkpoint.bin"), donor_checkpoint);
+  EXPECT_FALSE(fs::exists(deep / "checkpoint.bin"));  // the deep sweep finished
+
+  const validation::CaseRun a = run(dir / "alone/runs", 0);  // nothing beside it: one sweep
+  EXPECT_FALSE(a.resumed);
+  auto without_wall_time = [](const fs::path& p) {
+    std::istringstream in(test::read_text(p));
+    std::string out, line;
+    int drop = -1;
+    while (std::getline(in, line)) {
+      std::vector<std::string> f;
+      std::stringstream ls(line);
+      for (std::string c; std::getline(ls, c, ',');) f.push_back(c);
+      if (drop < 0) drop = static_cast<int>(std::find(f.begin(), f.end(), "wall_time_s") - f.begin());
+      for (size_t k = 0; k < f.size(); ++k)
+        if (static_cast<int>(k) != drop) out += f[k] + ",";
+      out += "\n";
+    }
+    return out;
+  };
+  EXPECT_EQ(without_wall_time(deep / "sweep.csv"), without_wall_time(alone / "sweep.csv"));
+  EXPECT_EQ(test::read_text(deep / "state_0.30/cells.csv"), test::read_text(alone / "state_0.30/cells.csv"));
+
+  // Only a sweep cut short above this run's lowest state, of the same inputs, continues.
+  EXPECT_TRUE(validation::continues_sweep("k lowest_state 0.300000", "k"));
+  EXPECT_TRUE(validation::continues_sweep("k lowest_state 0.300000", "k lowest_state 0.100000"));
+  EXPECT_FALSE(validation::continues_sweep("k lowest_state 0.100000", "k lowest_state 0.300000"));
+  EXPECT_FALSE(validation::continues_sweep("k lowest_state 0.300000", "k lowest_state 0.300000"));
+  EXPECT_FALSE(validation::continues_sweep("k", "k lowest_state 0.100000"));
+  EXPECT_FALSE(validation::continues_sweep("j lowest_state 0.300000", "k"));
   fs::remove_all(dir);
 }
 

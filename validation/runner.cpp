@@ -69,9 +69,61 @@ bool run_resumable(const std::string& folder, const std::string& key) {
   return fs::exists(folder + "/checkpoint.bin") && fs::exists(partial) && read_file(partial) == key;
 }
 
-FolderStart start_run_folder(const std::string& folder, const std::string& key) {
+namespace {
+
+constexpr const char* kLowestTag = " lowest_state ";
+
+// The key without its lowest_state option, and that option (0: every state).
+std::pair<std::string, double> split_key(const std::string& key) {
+  const size_t at = key.find(kLowestTag);
+  if (at == std::string::npos) return {key, 0.0};
+  try {
+    return {key.substr(0, at), std::stod(key.substr(at + std::string(kLowestTag).size()))};
+  } catch (const std::exception&) {
+    return {key, 0.0};  // not a key run_key wrote: matches nothing but itself
+  }
+}
+
+}  // namespace
+
+bool continues_sweep(const std::string& donor_key, const std::string& key) {
+  const auto [donor_base, donor_lowest] = split_key(donor_key);
+  const auto [base, lowest] = split_key(key);
+  return donor_base == base && donor_lowest > 0 && (lowest == 0 || donor_lowest > lowest + 1e-9);
+}
+
+namespace {
+
+bool take_shallower_sweep(const std::string& folder, const std::string& key, const std::string& donor) {
+  const std::string donor_key_file = donor + "/input.key";
+  if (!fs::exists(donor + "/checkpoint.bin") || !fs::exists(donor + "/sweep.csv") || !fs::exists(donor_key_file))
+    return false;
+  if (!continues_sweep(read_file(donor_key_file), key)) return false;
+  try {
+    RunFolderLock donor_in_use(donor);  // nothing half-written is copied
+    clear_run_results(folder);
+    fs::remove(folder + "/" + kPartialKeyFile);
+    fs::remove(folder + "/log.txt");
+    for (const auto& e : fs::directory_iterator(donor)) {
+      const std::string name = e.path().filename().string();
+      if (name == ".lock" || name == "input.key" || name == kPartialKeyFile) continue;
+      fs::copy(e.path(), fs::path(folder) / name, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+    }
+  } catch (const std::runtime_error&) {
+    return false;  // the donor is being written (or could not be read): run this one afresh
+  }
+  atomic_write(folder + "/" + kPartialKeyFile, key);
+  return true;
+}
+
+}  // namespace
+
+FolderStart start_run_folder(const std::string& folder, const std::string& key,
+                             const std::vector<std::string>& shallower) {
   if (results_current(folder, key)) return FolderStart::Reuse;
   if (run_resumable(folder, key)) return FolderStart::Resume;
+  for (const std::string& donor : shallower)
+    if (take_shallower_sweep(folder, key, donor)) return FolderStart::Resume;
   fs::remove(folder + "/input.key");
   atomic_write(folder + "/" + kPartialKeyFile, key);
   return FolderStart::Fresh;
@@ -82,6 +134,19 @@ std::string drycell_command(const RunnerOptions& opt, const std::string& case_pa
   return quote(opt.drycell) + " run " + quote(case_path) + " --out " + quote(folder) + " --threads " +
          std::to_string(threads) + " --quiet" +
          (opt.lowest_state > 0 ? " --lowest-state " + std::to_string(opt.lowest_state) : std::string());
+}
+
+std::vector<std::string> sibling_folders(const std::string& runs_dir, const std::string& folder) {
+  std::vector<std::string> out;
+  const fs::path parent = fs::path(runs_dir).parent_path(), name = fs::path(folder).filename();
+  std::error_code ec;
+  if (parent.empty() || !fs::is_directory(parent, ec)) return out;
+  for (const auto& e : fs::directory_iterator(parent, ec)) {
+    if (!e.is_directory() || fs::equivalent(e.path(), runs_dir, ec)) continue;
+    if (fs::is_directory(e.path() / name, ec)) out.push_back((e.path() / name).string());
+  }
+  std::sort(out.begin(), out.end());  // the same donor whatever the directory order
+  return out;
 }
 
 void run_cases(std::vector<CaseRun>& runs, const RunnerOptions& opt) {
@@ -129,7 +194,7 @@ void run_cases(std::vector<CaseRun>& runs, const RunnerOptions& opt) {
         // its keys): the folder's lock, held while the keys change and let go
         // just before drycell takes it.
         RunFolderLock in_use(r.folder);
-        start = start_run_folder(r.folder, keys[k]);
+        start = start_run_folder(r.folder, keys[k], sibling_folders(opt.runs_dir, r.folder));
       } catch (const std::runtime_error& e) {
         r.exit_code = 2;
         std::lock_guard<std::mutex> lock(io);

@@ -42,8 +42,21 @@ bool run_resumable(const std::string& folder, const std::string& key);
 // before it runs (another runner may have finished or started the case since
 // run_cases first looked): Reuse its finished results, Resume its checkpoint,
 // or Fresh: the finished key removed and the partial one written.
+// A folder that holds neither may take a shallower sweep of the same case
+// from SHALLOWER (the same case's folders of the other profiles): a finished
+// run of this case, program and material whose key differs only in a higher
+// lowest_state, and that left its checkpoint at the start of the first state
+// it left out (drycell run --lowest-state). Its results and checkpoint are
+// copied in (the donor is not changed) and the sweep goes on from there:
+// Resume, the same bits as one uninterrupted sweep (Checkpoint.ASweepCutShortGoesOnAsOne).
 enum class FolderStart { Reuse, Resume, Fresh };
-FolderStart start_run_folder(const std::string& folder, const std::string& key);
+FolderStart start_run_folder(const std::string& folder, const std::string& key,
+                             const std::vector<std::string>& shallower = {});
+// True when DONOR_KEY is KEY's run cut short at a higher lowest_state (KEY may run every state).
+bool continues_sweep(const std::string& donor_key, const std::string& key);
+// The folders of the same name as FOLDER in the other folders beside RUNS_DIR
+// (runs/validation/<profile>/<case>: the case's runs under the other profiles).
+std::vector<std::string> sibling_folders(const std::string& runs_dir, const std::string& folder);
 // A word for sh: single-quoted, a ' inside written '\'' (a path may hold one).
 std::string shell_quote(const std::string& s);
 // The command that runs one case into FOLDER (no redirection). Every engine
