@@ -182,6 +182,26 @@ TEST(Checks, MassBalanceNotANumberFails) {
   EXPECT_NE(c->measured.find("nan"), std::string::npos) << c->measured;
 }
 
+// A state the guard stopped has no result, so no balance: the check judges the
+// states that ran and names the one it left to containment; a NaN balance in a
+// state that did end still fails.
+TEST(Checks, MassBalanceLeavesAStoppedStateToContainment) {
+  auto runs = healthy();
+  StateRow& last = runs[1].states.back();
+  last.mass_balance = std::nan(""), last.stop_reason = "unstable", last.equilibrium = false;
+  auto cs = run_checks(runs, load_reference(source_path("reference_data")), CheckConfig{});
+  const CheckResult* c = find(cs, "mass_balance", "apple_porous05_quick");
+  EXPECT_EQ(c->verdict, "PASS") << c->measured;
+  EXPECT_NE(c->measured.find("unstable: no result"), std::string::npos) << c->measured;
+  EXPECT_EQ(find(cs, "containment", "apple_porous05_quick")->verdict, "FAIL");
+  last.stop_reason = "max_time";  // ended, but its balance is not a number
+  cs = run_checks(runs, load_reference(source_path("reference_data")), CheckConfig{});
+  EXPECT_EQ(find(cs, "mass_balance", "apple_porous05_quick")->verdict, "FAIL");
+  for (auto& s : runs[1].states) s.stop_reason = "unstable";  // nothing ran to an end
+  cs = run_checks(runs, load_reference(source_path("reference_data")), CheckConfig{});
+  EXPECT_EQ(find(cs, "mass_balance", "apple_porous05_quick")->verdict, "NOT APPLICABLE");
+}
+
 // An end point extrapolated below the moisture where the model stopped at
 // its physical limit says so beside the number.
 TEST(Checks, EndpointBeyondThePhysicalLimitIsNamed) {

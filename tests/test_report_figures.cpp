@@ -223,6 +223,12 @@ TEST(ReportData, ReachEndsAtAPhysicalLimitWithItsReason) {
   EXPECT_EQ(a.first_fail, 0.05);
   EXPECT_EQ(a.lowest_listed, 0.05);
   EXPECT_EQ(a.why.rfind("physical_limit: physical_limit at step 1", 0), 0u) << a.why;
+  // Planned to 0.01 (the stability profile): the map shows how far short it stopped.
+  r.planned_states = {1.0, 0.3, 0.1, 0.05, 0.01};
+  EXPECT_EQ(reach_of(r).lowest_listed, 0.01);
+  EXPECT_EQ(reach_of(r).lowest_ok, 0.1);
+  EXPECT_EQ(key_lowest_state("0c9506f83029faf6 lowest_state 0.300000"), 0.3);
+  EXPECT_EQ(key_lowest_state("0c9506f83029faf6"), 0.0);
 }
 
 TEST(ReportData, StudyFiguresListAndBlocks) {

@@ -86,6 +86,8 @@ std::pair<std::string, double> split_key(const std::string& key) {
 
 }  // namespace
 
+double key_lowest_state(const std::string& key) { return split_key(key).second; }
+
 bool continues_sweep(const std::string& donor_key, const std::string& key) {
   const auto [donor_base, donor_lowest] = split_key(donor_key);
   const auto [base, lowest] = split_key(key);

@@ -52,6 +52,8 @@ bool run_resumable(const std::string& folder, const std::string& key);
 enum class FolderStart { Reuse, Resume, Fresh };
 FolderStart start_run_folder(const std::string& folder, const std::string& key,
                              const std::vector<std::string>& shallower = {});
+// The lowest_state a run key was made with (0: every state of the case).
+double key_lowest_state(const std::string& key);
 // True when DONOR_KEY is KEY's run cut short at a higher lowest_state (KEY may run every state).
 bool continues_sweep(const std::string& donor_key, const std::string& key);
 // The folders of the same name as FOLDER in the other folders beside RUNS_DIR

@@ -166,7 +166,16 @@ void containment(const CheckInput&, const Item& it, Recorder& rec) {
 void mass_balance(const CheckInput& in, const Item& it, Recorder& rec) {
   const CaseRun& c = *it.run;
   double mb = 0;
+  int judged = 0;
+  std::string skipped;
   for (const auto& s : c.states) {
+    // A state the guard stopped wrote no result (its row is NaN): containment
+    // and equilibrium fail it; there is no balance to judge.
+    if (s.stop_reason == "unstable") {
+      skipped += "; X/X0=" + fmt(s.x_nominal) + " unstable: no result, judged by containment";
+      continue;
+    }
+    ++judged;
     const double e = std::abs(s.mass_balance);
     if (!std::isfinite(e)) {  // std::max would pass over a NaN; it fails the check instead
       mb = e;
@@ -175,7 +184,7 @@ void mass_balance(const CheckInput& in, const Item& it, Recorder& rec) {
     mb = std::max(mb, e);
   }
   rec.add("mass_balance", "fluid mass = start + integrated transfer", c.name,
-          pass_fail(!c.states.empty(), mb <= in.cfg.mass_balance_tol), "max abs error " + fmt(mb), "0",
+          pass_fail(judged > 0, mb <= in.cfg.mass_balance_tol), "max abs error " + fmt(mb) + skipped, "0",
           fmt(in.cfg.mass_balance_tol),
           "the integrator adds exactly what it integrates: anything above round-off is lost or created mass", mb);
 }

@@ -17,6 +17,10 @@ namespace fs = std::filesystem;
 
 Reach reach_of(const CaseRun& r) {
   Reach a;
+  // The lowest state the run was to reach (its case's states down to the
+  // profile's lowest_state), not only those it got to: a sweep that stopped
+  // at 0.05 on its way to 0.01 shows the gap.
+  for (const double x : r.planned_states) a.lowest_listed = std::min(a.lowest_listed, x);
   for (const auto& s : r.states) a.lowest_listed = std::min(a.lowest_listed, s.x_nominal);
   bool ok = true;
   for (const auto& s : r.states) {
@@ -52,7 +56,12 @@ std::optional<CaseRun> read_folder(const fs::path& dir) {
     r.name = dir.filename().string();
     r.material = j.value("material", std::string());
     const std::string case_file = j.value("case_file", std::string());
-    if (!case_file.empty() && fs::exists(case_file)) set_metadata(r, load_scene(case_file)), r.case_file = case_file;
+    if (!case_file.empty() && fs::exists(case_file)) {
+      // Planned down to the lowest_state that profile ran it to (in its key).
+      const fs::path key = fs::exists(dir / "input.key") ? dir / "input.key" : dir / kPartialKeyFile;
+      const double lowest = fs::exists(key) ? key_lowest_state(read_file(key.string())) : 0.0;
+      set_metadata(r, load_scene(case_file), lowest), r.case_file = case_file;
+    }
     else parse_case_name(r);  // the case file is gone: case_set falls back on the name
     r.name = dir.filename().string();
     r.folder = dir.string();
