@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -79,6 +80,24 @@ inline SweepResult run_scene_in(const Scene& sc, const std::filesystem::path& di
 }
 
 // A number for RecordProperty / messages, in scientific notation.
+// A sweep table without its wall-time column (the only column two runs of
+// the same sweep differ in).
+inline std::string sweep_without_wall_time(const std::filesystem::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::string line, out;
+  int col = -1;
+  while (std::getline(f, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    if (col < 0) col = static_cast<int>(std::find(cells.begin(), cells.end(), "wall_time_s") - cells.begin());
+    for (size_t k = 0; k < cells.size(); ++k)
+      if (static_cast<int>(k) != col) out += cells[k] + ",";
+    out += "\n";
+  }
+  return out;
+}
+
 inline std::string sci(double v) {
   std::ostringstream o;
   o.precision(3);

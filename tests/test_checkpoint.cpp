@@ -26,25 +26,6 @@ std::string read(const fs::path& p) {
   return o.str();
 }
 
-// The sweep table without its wall-time column (the only thing that differs).
-std::string sweep_without_wall_time(const fs::path& p) {
-  std::istringstream in(read(p));
-  std::string line, out;
-  int col = -1;
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string c; std::getline(ss, c, ',');) f.push_back(c);
-    if (col < 0)
-      for (size_t k = 0; k < f.size(); ++k)
-        if (f[k] == "wall_time_s") col = static_cast<int>(k);
-    for (size_t k = 0; k < f.size(); ++k)
-      if (static_cast<int>(k) != col) out += f[k] + ",";
-    out += "\n";
-  }
-  return out;
-}
-
 // A single coarse apple cell, fresh then X/X0 = 0.6, with criteria loose
 // enough that both states end within a few thousand steps.
 Scene small_sweep() {
@@ -124,7 +105,7 @@ void expect_resume_equal(const Scene& sc, int stops, const std::string& tag, boo
   const long steps_fresh = a.states[0].result.steps;
   ::testing::Test::RecordProperty("stop_after_steps", std::to_string(stops * sc.run.checkpoint_interval));
   ::testing::Test::RecordProperty("fresh_state_steps", std::to_string(steps_fresh));
-  EXPECT_EQ(sweep_without_wall_time(root / "whole" / "sweep.csv"), sweep_without_wall_time(root / "cut" / "sweep.csv"));
+  EXPECT_EQ(test::sweep_without_wall_time(root / "whole" / "sweep.csv"), test::sweep_without_wall_time(root / "cut" / "sweep.csv"));
   for (const char* st : {"state_1.00", "state_0.60"}) {
     for (const char* f : {"timeseries.csv", "final.xyz", "cells.csv"})
       EXPECT_EQ(read(root / "whole" / st / f), read(root / "cut" / st / f)) << st << "/" << f;
@@ -179,7 +160,7 @@ TEST(Checkpoint, ASweepCutShortGoesOnAsOne) {
   const SweepResult b = run_scene(sc, cut);
   ASSERT_EQ(b.states.size(), 3u);
   EXPECT_FALSE(fs::exists(root / "cut" / "checkpoint.bin")) << "a finished sweep leaves no checkpoint";
-  EXPECT_EQ(sweep_without_wall_time(root / "whole" / "sweep.csv"), sweep_without_wall_time(root / "cut" / "sweep.csv"));
+  EXPECT_EQ(test::sweep_without_wall_time(root / "whole" / "sweep.csv"), test::sweep_without_wall_time(root / "cut" / "sweep.csv"));
   for (const char* st : {"state_1.00", "state_0.80", "state_0.60"})
     for (const char* f : {"timeseries.csv", "final.xyz", "cells.csv"})
       EXPECT_EQ(read(root / "whole" / st / f), read(root / "cut" / st / f)) << st << "/" << f;

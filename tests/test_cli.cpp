@@ -3,10 +3,8 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -252,22 +250,7 @@ TEST(Cli, RunnerContinuesAShallowerProfilesSweep) {
 
   const validation::CaseRun a = run(dir / "alone/runs", 0);  // nothing beside it: one sweep
   EXPECT_FALSE(a.resumed);
-  auto without_wall_time = [](const fs::path& p) {
-    std::istringstream in(test::read_text(p));
-    std::string out, line;
-    int drop = -1;
-    while (std::getline(in, line)) {
-      std::vector<std::string> f;
-      std::stringstream ls(line);
-      for (std::string c; std::getline(ls, c, ',');) f.push_back(c);
-      if (drop < 0) drop = static_cast<int>(std::find(f.begin(), f.end(), "wall_time_s") - f.begin());
-      for (size_t k = 0; k < f.size(); ++k)
-        if (static_cast<int>(k) != drop) out += f[k] + ",";
-      out += "\n";
-    }
-    return out;
-  };
-  EXPECT_EQ(without_wall_time(deep / "sweep.csv"), without_wall_time(alone / "sweep.csv"));
+  EXPECT_EQ(test::sweep_without_wall_time(deep / "sweep.csv"), test::sweep_without_wall_time(alone / "sweep.csv"));
   EXPECT_EQ(test::read_text(deep / "state_0.30/cells.csv"), test::read_text(alone / "state_0.30/cells.csv"));
 
   // Only a sweep cut short above this run's lowest state, of the same inputs, continues.

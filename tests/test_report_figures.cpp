@@ -229,6 +229,7 @@ TEST(ReportData, ReachEndsAtAPhysicalLimitWithItsReason) {
   EXPECT_EQ(reach_of(r).lowest_ok, 0.1);
   EXPECT_EQ(key_lowest_state("0c9506f83029faf6 lowest_state 0.300000"), 0.3);
   EXPECT_EQ(key_lowest_state("0c9506f83029faf6"), 0.0);
+  EXPECT_EQ(key_inputs("0c9506f83029faf6 lowest_state 0.300000"), "0c9506f83029faf6");
 }
 
 TEST(ReportData, StudyFiguresListAndBlocks) {

@@ -55,7 +55,7 @@ std::string input_key(const std::string& case_file, const std::string& material_
 
 std::string run_key(const std::string& case_path, const std::string& material_file, const RunnerOptions& opt) {
   std::string key = input_key(case_path, material_file, opt.drycell);
-  if (opt.lowest_state > 0) key += " lowest_state " + std::to_string(opt.lowest_state);
+  if (opt.lowest_state > 0) key += kLowestStateTag + std::to_string(opt.lowest_state);
   return key;
 }
 
@@ -71,14 +71,12 @@ bool run_resumable(const std::string& folder, const std::string& key) {
 
 namespace {
 
-constexpr const char* kLowestTag = " lowest_state ";
-
 // The key without its lowest_state option, and that option (0: every state).
 std::pair<std::string, double> split_key(const std::string& key) {
-  const size_t at = key.find(kLowestTag);
+  const size_t at = key.find(kLowestStateTag);
   if (at == std::string::npos) return {key, 0.0};
   try {
-    return {key.substr(0, at), std::stod(key.substr(at + std::string(kLowestTag).size()))};
+    return {key.substr(0, at), std::stod(key.substr(at + std::string(kLowestStateTag).size()))};
   } catch (const std::exception&) {
     return {key, 0.0};  // not a key run_key wrote: matches nothing but itself
   }
@@ -86,6 +84,7 @@ std::pair<std::string, double> split_key(const std::string& key) {
 
 }  // namespace
 
+std::string key_inputs(const std::string& key) { return split_key(key).first; }
 double key_lowest_state(const std::string& key) { return split_key(key).second; }
 
 bool continues_sweep(const std::string& donor_key, const std::string& key) {

@@ -21,6 +21,8 @@ struct RunnerOptions {
 
 // The key a run folder was started with; input.key (written last) marks it finished.
 inline constexpr const char* kPartialKeyFile = "input.key.partial";
+// run_key's mark of the profile's lowest_state, after the inputs' digest.
+inline constexpr const char* kLowestStateTag = " lowest_state ";
 
 // What the checks select by (material, scene, pores, layout, resolution,
 // planned states down to lowest_state), from the case's scene.
@@ -52,7 +54,9 @@ bool run_resumable(const std::string& folder, const std::string& key);
 enum class FolderStart { Reuse, Resume, Fresh };
 FolderStart start_run_folder(const std::string& folder, const std::string& key,
                              const std::vector<std::string>& shallower = {});
-// The lowest_state a run key was made with (0: every state of the case).
+// A run key's two parts: the inputs' digest (input_key) and the lowest_state
+// it was made with (0: every state of the case).
+std::string key_inputs(const std::string& key);
 double key_lowest_state(const std::string& key);
 // True when DONOR_KEY is KEY's run cut short at a higher lowest_state (KEY may run every state).
 bool continues_sweep(const std::string& donor_key, const std::string& key);

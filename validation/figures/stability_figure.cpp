@@ -73,8 +73,8 @@ std::optional<CaseRun> read_folder(const fs::path& dir) {
   }
 }
 
-// Whether a folder's key is today's key of its inputs (the key's text up to
-// " lowest_state", which the profile adds).
+// Whether a folder's key is today's key of its inputs (without the
+// lowest_state the profile adds).
 bool inputs_current(const CaseRun& c, const std::string& program) {
   const fs::path dir(c.folder);
   const fs::path key_file = fs::exists(dir / "input.key") ? dir / "input.key" : dir / kPartialKeyFile;
@@ -86,9 +86,7 @@ bool inputs_current(const CaseRun& c, const std::string& program) {
     if (key_file.filename() == kPartialKeyFile &&
         fs::last_write_time(dir / "sweep.csv") < fs::last_write_time(key_file))
       return false;
-    std::string key = read_file(key_file.string());
-    key = key.substr(0, key.find(" lowest_state"));
-    return key == input_key(c.case_file, load_scene(c.case_file).material_file, program);
+    return key_inputs(read_file(key_file.string())) == input_key(c.case_file, load_scene(c.case_file).material_file, program);
   } catch (const std::exception&) {
     return false;
   }
