@@ -14,6 +14,20 @@ inline double alpha(double lambda) {
   return std::sqrt((kBeta + std::sqrt(kBeta * kBeta - 4.0 * (kBeta - 1.0) / l6)) / 2.0);
 }
 
+// Cell height over Z0 for a mean element extension lambda (eq. A.17), and its
+// slope d(alpha lambda)/d lambda: 0 at lambda = 1, so the height coupling is
+// second order about the set-up and grows as a wall contracts or stretches.
+inline double height_ratio(double lambda) { return alpha(lambda) * lambda; }
+inline double height_ratio_slope(double lambda) {
+  // alpha^2 = (beta + s)/2 with s = sqrt(beta^2 - 4 (beta - 1)/lambda^6), so
+  // d alpha^2/d lambda = 6 (beta - 1)/(lambda^7 s) and d alpha = that / (2 alpha).
+  const double l2 = lambda * lambda, l6 = l2 * l2 * l2;
+  const double s = std::sqrt(kBeta * kBeta - 4.0 * (kBeta - 1.0) / l6);
+  const double a = std::sqrt((kBeta + s) / 2.0);
+  const double dalpha = 3.0 * (kBeta - 1.0) / (l6 * lambda * s * a);  // (d alpha^2/d lambda)/(2 alpha)
+  return a + lambda * dalpha;
+}
+
 // Tension divided by G Z0 T0 (dimensionless).
 inline double tension(double lambda) {
   const double a = alpha(lambda);

@@ -46,6 +46,10 @@ const std::vector<EffectInfo>& effect_registry() {
        G::Wall, F::Pair, E, {"f0_rw", "lj_calibration"}},
       {"cell_height", {}, "cell height from wall incompressibility (A.16, A.17)", make_cell_height, G::Geometry,
        F::None, !E, {"Z0"}},
+      {"cell_height_reaction", {"cell_height", "equation_of_state"},
+       "the fluid's pressure on a cell's top and bottom faces acts back on its wall, so the height coupling is an "
+       "energy's gradient; not in the paper (D36)",
+       make_cell_height_reaction, G::Geometry, F::Bonded, E, {"Z0", "K", "rho0"}},
       {"smoothing_length", {}, "h follows the mean cell diameter (A.12; D17)", make_smoothing_length, G::Geometry,
        F::None, !E, {"h0_factor"}},
       {"smoothing_length_fluid_spacing", {},

@@ -42,6 +42,7 @@ add_executable(drycell_tests
   test_registry.cpp
   test_settle.cpp
   test_adaptive_ramp.cpp
+  test_cell_height_reaction.cpp
 )
 target_link_libraries(drycell_tests PRIVATE drycell_driver drycell_validation drycell_accuracy drycell_study GTest::gtest_main
                       nlohmann_json::nlohmann_json)
@@ -69,7 +70,7 @@ endif()
 # alone and 120 s (timed out) beside another long test under `ctest -j 2` on a
 # loaded 2-core machine (2026-12-21).
 set(DRYCELL_LONG_TEST_TIMEOUT 360)
-set(DRYCELL_LONG_TESTS "HardCases.GrapePorousTissueDrivenToATenth:HardCases.PrescribedMoistureNeedsTheHalfStepDensity:FastSettle.TissueReachesTheDynamicsEquilibrium")
+set(DRYCELL_LONG_TESTS "HardCases.GrapePorousTissueDrivenToATenth:HardCases.PrescribedMoistureNeedsTheHalfStepDensity:FastSettle.TissueReachesTheDynamicsEquilibrium:CellHeightReaction.FilledMiniTissueComesToRestWhereTheOneWayCouplingCycles")
 gtest_discover_tests(drycell_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   DISCOVERY_TIMEOUT 30

@@ -231,10 +231,19 @@ inline Scenario scenario(const std::string& effect, std::uint64_t seed) {
       for (int e = 0; e < c.wall_count; ++e) s.p.x.col(c.wall(e)) = ctr + k * (s.p.x.col(c.wall(e)) - ctr);
     }
     perturb(s, seed, 0.1 * x0, 0.01);
+  } else if (effect == "cell_height_reaction") {
+    // Walls contracted to lambda about 0.85, where the height moves with the
+    // wall (its slope is 0 at lambda = 1), and the fluid at uneven densities.
+    for (Cell& c : s.cells) {
+      const Eigen::Vector2d ctr = s.p.x.middleCols(c.wall_begin, c.wall_count).rowwise().mean();
+      for (int e = 0; e < c.wall_count; ++e) s.p.x.col(c.wall(e)) = ctr + 0.85 * (s.p.x.col(c.wall(e)) - ctr);
+    }
+    perturb(s, seed, 0.1 * x0, 0.01);
   } else {
     perturb(s, seed, 0.15 * x0, 0.01);
   }
-  if (effect == "pressure_force" || effect == "viscous_force" || effect == "artificial_stress")
+  if (effect == "pressure_force" || effect == "viscous_force" || effect == "artificial_stress" ||
+      effect == "cell_height_reaction")
     perturb_density(s, seed + 1, 0.01);
   sc.state = std::move(s);
   return sc;

@@ -96,6 +96,9 @@ TEST_P(PowerIsMinusEnergyRate, AlongTheVelocities) {
   if (std::find(contacts.begin(), contacts.end(), name) != contacts.end())
     for (const std::string& contact : contacts)
       std::replace(sc.effects_dried.begin(), sc.effects_dried.end(), contact, name);
+  // An effect the library lists nowhere (an option) joins the tissue's list.
+  if (std::find(sc.effects_dried.begin(), sc.effects_dried.end(), name) == sc.effects_dried.end())
+    sc.effects_dried.push_back(name);
   Simulation sim = moving_tissue(sc);
   const EffectPower pw = effect_power(sim, sc.effects_dried, 1e-9);
   const auto at = std::find(pw.effects.begin(), pw.effects.end(), name);

@@ -23,6 +23,7 @@ std::unique_ptr<Effect> make_wall_fluid_repulsion();
 std::unique_ptr<Effect> make_wall_fluid_attraction();
 std::unique_ptr<Effect> make_wall_wall_repulsion();
 std::unique_ptr<Effect> make_cell_height();
+std::unique_ptr<Effect> make_cell_height_reaction();
 std::unique_ptr<Effect> make_smoothing_length();
 std::unique_ptr<Effect> make_smoothing_length_fluid_spacing();
 std::unique_ptr<Effect> make_pectin();
