@@ -46,6 +46,9 @@ RELAXATION_TIME = "1e-5"
 # flap, the SPH pressure feeding them +3e-6 W net, wall drift 1.0-1.6 x the
 # 2 mm/s tolerance for 250,000 steps, no equilibrium by max_time; at 5e-6 it
 # settles in 39,000 steps (docs/stability.md, "The mini tissue's limit cycle").
+# The cycle is fed by the paper's one-way height coupling: with the option
+# `cell_height_reaction` (D36) it settles at 1e-5 too; the cases keep the
+# paper's coupling and the extra damping.
 MINI_TURGOR_RELAXATION_TIME = "5e-6"
 
 SINGLE_EFFECTS = [
