@@ -149,6 +149,17 @@ SweepResult run_sweep(const SweepPlan& plan, State start, SweepObserver* obs, Sw
       break;
     }
     at.x_prev = x;
+    // A state's end is a checkpoint too (the next state's start): a run
+    // stopped early in a long state keeps every state it finished, however
+    // the states fell between the checkpoint interval's steps.
+    if (plan.run.checkpoint_interval > 0 && k + 1 < plan.states.size()) {
+      at.state_index = static_cast<int>(k + 1);
+      at.progress = RunProgress{};
+      at.neighbour_builds = 0;
+      at.at_state_start = true;
+      o.checkpoint(at);
+      at.at_state_start = false;
+    }
   }
   // Every state ran: where a sweep of more states would go on (the state
   // after the last one, from its end), if the fresh reference was kept.

@@ -66,7 +66,8 @@ struct SweepPosition {
   RunProgress progress;
   long neighbour_builds = 0;      // neighbour-list builds of this state so far
   // At the start of state `state_index`, before its first step (`state` the
-  // previous state's end): where a sweep cut short by --lowest-state stopped.
+  // previous state's end): written at every state's end, and where a sweep
+  // cut short by --lowest-state stopped.
   bool at_state_start = false;
 };
 

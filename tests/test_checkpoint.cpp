@@ -5,6 +5,7 @@
 // a dried one (which needs the fresh reference restored).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -165,6 +166,26 @@ TEST(Checkpoint, ASweepCutShortGoesOnAsOne) {
     for (const char* f : {"timeseries.csv", "final.xyz", "cells.csv"})
       EXPECT_EQ(read(root / "whole" / st / f), read(root / "cut" / st / f)) << st << "/" << f;
   fs::remove_all(root);
+}
+
+// A state's end is a checkpoint of its own (the next state's start), whatever
+// the interval: stopped there, the sweep resumes without redoing the state it
+// finished, and bit for bit as one sweep.
+TEST(Checkpoint, AStateEndIsACheckpoint) {
+  struct Recorder final : SweepObserver {
+    std::vector<std::pair<int, bool>> at;  // state index, at its start
+    void checkpoint(const SweepPosition& p) override { at.emplace_back(p.state_index, p.at_state_start); }
+  } rec;
+  const Scene sc = small_sweep();
+  const SweepResult r = run_sweep(sweep_plan(sc), scene_start_state(sc), &rec);
+  ASSERT_EQ(r.states.size(), 2u);
+  const auto boundary = std::find(rec.at.begin(), rec.at.end(), std::make_pair(1, true));
+  ASSERT_NE(boundary, rec.at.end()) << "no checkpoint at the dried state's start";
+  EXPECT_EQ(std::count_if(rec.at.begin(), rec.at.end(), [](const auto& c) { return c.second; }), 1)
+      << "one state start between two states, none after the last";
+  const long before = std::count_if(rec.at.begin(), boundary, [](const auto& c) { return c.first == 0; });
+  EXPECT_EQ(before, r.states[0].result.steps / sc.run.checkpoint_interval) << "the fresh state's interval checkpoints";
+  expect_resume_equal(sc, static_cast<int>(boundary - rec.at.begin()) + 1, "state_end");
 }
 
 // Stop 1: inside the fresh state. Stop 4 (2800 steps): inside the dried state
