@@ -22,6 +22,7 @@ add_executable(drycell_tests
   test_checks.cpp
   test_checks_csv.cpp
   test_claims.cpp
+  test_step_twins.cpp
   test_profile.cpp
   test_checkpoint.cpp
   test_hard_cases.cpp

@@ -1,5 +1,6 @@
 add_library(drycell_validation STATIC results.cpp reference.cpp checks.cpp runner.cpp profile.cpp report_data.cpp report_pages.cpp
-  readings.cpp settling.cpp calibration_table.cpp head_revision.cpp
+  readings.cpp settling.cpp calibration_table.cpp head_revision.cpp step_twins.cpp
+  study/text_edit.cpp  # the case-file edits the step twins and the studies share
   checks/verdict.cpp checks/case_set.cpp checks/measures.cpp checks/units.cpp checks/health.cpp checks/literature.cpp
   checks/claims.cpp
   figures/figure_data.cpp figures/series.cpp figures/metrics_figure.cpp figures/sweep_figures.cpp
@@ -22,7 +23,7 @@ target_compile_definitions(drycell-validate PRIVATE DRYCELL_SOURCE_DIR="${CMAKE_
 
 # Studies (docs/studies.md): layout ensembles and parameter axes, local or Slurm engine.
 find_package(nlohmann_json 3 REQUIRED)
-add_library(drycell_study STATIC study/spec.cpp study/layouts.cpp study/text_edit.cpp study/plan.cpp
+add_library(drycell_study STATIC study/spec.cpp study/layouts.cpp study/plan.cpp
   study/stats.cpp study/report.cpp study/figures.cpp study/slurm.cpp)
 target_link_libraries(drycell_study PUBLIC drycell_validation PRIVATE nlohmann_json::nlohmann_json)
 add_executable(drycell-study study/main.cpp)

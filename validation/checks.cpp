@@ -39,12 +39,13 @@ EndpointValue value_at_moisture(const CaseRun& c, const std::function<double(con
   return out;
 }
 
-Margin noise_margin(double scatter_a, double scatter_b, double resolution) {
+Margin noise_margin(double scatter_a, double scatter_b, double resolution, double step) {
   Margin mg;
   const double a = std::isfinite(scatter_a) ? scatter_a : 0, b = std::isfinite(scatter_b) ? scatter_b : 0;
   mg.scatter = 2.0 * std::sqrt(a * a + b * b);
   mg.resolution = resolution;
-  mg.value = std::max(mg.scatter, mg.resolution);
+  mg.step = std::isfinite(step) ? step : 0;
+  mg.value = std::max({mg.scatter, mg.resolution, mg.step});
   return mg;
 }
 

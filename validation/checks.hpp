@@ -46,13 +46,14 @@ std::vector<CheckResult> run_checks(const std::vector<CaseRun>& runs, const Refe
 const std::vector<std::string>& check_groups();
 
 // A claim's noise margin: twice the combined standard error of the two
-// means compared (cells or pores of each tissue: about 95 %), or the change
-// of the same comparison between two resolutions of the case, whichever is
-// larger. A difference within it decides nothing.
+// means compared (cells or pores of each tissue: about 95 %), the change of
+// the same comparison between two resolutions of the case, or its change
+// with the step alone (the step twins, validation/step_twins.hpp),
+// whichever is largest. A difference within it decides nothing.
 struct Margin {
-  double scatter = 0, resolution = 0, value = 0;
+  double scatter = 0, resolution = 0, step = 0, value = 0;
 };
-Margin noise_margin(double scatter_a, double scatter_b, double resolution);
+Margin noise_margin(double scatter_a, double scatter_b, double resolution, double step = 0);
 // PASS when excess (the claimed difference, positive when the claim holds)
 // is beyond the margin, FAIL when it is beyond it the other way, else
 // INCONCLUSIVE; NOT APPLICABLE for NaN.

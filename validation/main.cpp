@@ -18,6 +18,7 @@
 #include "profile.hpp"
 #include "report_data.hpp"
 #include "runner.hpp"
+#include "step_twins.hpp"
 
 namespace fs = std::filesystem;
 using namespace drycell::validation;
@@ -60,7 +61,15 @@ int main(int argc, char** argv) {
     ro.jobs = jobs;
     ro.lowest_state = prof.lowest_state;
     if (!fs::exists(ro.drycell)) throw drycell::CaseError{ro.drycell, "--build", "drycell program not found"};
-    run_cases(runs, ro);
+    // Each step twin runs beside its case (the same runner, reuse and resume);
+    // the checks take it as that case's noise, the report's figures leave it out.
+    std::vector<CaseRun> twins = write_step_twins(prof, root, ro.runs_dir + "/step_twin_cases");
+    std::vector<CaseRun> all = runs;
+    all.insert(all.end(), twins.begin(), twins.end());
+    run_cases(all, ro);
+    std::copy(all.begin(), all.begin() + static_cast<long>(runs.size()), runs.begin());
+    std::copy(all.begin() + static_cast<long>(runs.size()), all.end(), twins.begin());
+    adopt_primaries(twins, runs);
     // The accuracy-cost study the profile names (bench/accuracy/*.toml); its
     // runs live in runs/accuracy/<study>, shared with drycell-accuracy.
     std::string accuracy_md;
@@ -78,7 +87,9 @@ int main(int argc, char** argv) {
     }
 
     const Reference ref = load_reference(root + "/reference_data");
-    const auto checks = run_checks(runs, ref, cfg);
+    std::vector<CaseRun> checked = runs;
+    checked.insert(checked.end(), twins.begin(), twins.end());
+    const auto checks = run_checks(checked, ref, cfg);
     ReportOptions rep;
     rep.root = root;
     rep.out_dir = root + "/reports/out/" + name;

@@ -11,7 +11,7 @@ namespace fs = std::filesystem;
 
 Profile load_profile(const std::string& path, const std::string& root, const std::string& fallback_name) {
   const toml::table t = parse_toml_file(path, "profile");
-  reject_unknown_keys(t, path, {"profile", "cases", "checks", "accuracy"});
+  reject_unknown_keys(t, path, {"profile", "cases", "checks", "accuracy", "noise"});
   Profile p;
   p.file = path;
   Section top(&t, path, "");
@@ -58,6 +58,21 @@ Profile load_profile(const std::string& path, const std::string& root, const std
     if (!fs::exists(root + "/" + *p.accuracy_study)) acc.fail("study", "file " + *p.accuracy_study + " not found");
   }
   acc.finish();
+
+  Section noise = top.sub("noise", false);
+  if (noise.present("step_twins")) {
+    p.step_twins = noise.texts("step_twins");
+    for (const auto& c : p.step_twins)
+      if (!seen.count(fs::path(c).lexically_normal().string()))
+        noise.fail("step_twins", "case " + c + " is not in [cases] list: a twin measures the noise of a listed case");
+    if (std::set<std::string>(p.step_twins.begin(), p.step_twins.end()).size() != p.step_twins.size())
+      noise.fail("step_twins", "a case is listed twice");
+    if (!noise.present("dt_factor")) noise.fail("dt_factor", "missing: the step the twins run at");
+    p.step_twin_dt_factor = noise.number("dt_factor");
+    if (!(p.step_twin_dt_factor > 0 && p.step_twin_dt_factor <= 1))
+      noise.fail("dt_factor", "must be in (0, 1]: a fraction of the stability limit");
+  }
+  noise.finish();
   return p;
 }
 

@@ -19,6 +19,11 @@ struct Profile {
   std::set<std::string> required;   // check groups whose FAIL fails the run
   std::string judged_reading = "prescribed_moisture";  // the library's default reading
   std::optional<std::string> accuracy_study;  // bench/accuracy/*.toml, relative to the root
+  // [noise]: cases of the list run once more at another dt_factor (their step
+  // twins, validation/step_twins.hpp), so that a claim on them has a margin
+  // for how far its numbers move with the step alone.
+  std::vector<std::string> step_twins;
+  double step_twin_dt_factor = 0;
 };
 
 // Reads and checks a profile; `root` resolves the case and study paths,

@@ -44,6 +44,11 @@ struct CaseRun {
   int removed_cells = -1;               // cells removed for pores: 0 for a dense tissue or a single cell
   int layout_cells = -1;                // cells of the tissue's layout before removal
   int per_side = 0;                     // wall particles a side: the resolution
+  double dt_factor = 0;                 // [run] dt_factor of an adaptive step; 0 for a fixed dt
+  // A step twin (validation/step_twins.hpp): the name of the case it repeats
+  // at another dt_factor; empty for a case of the profile's list. A twin is
+  // only a noise measure: the checks compare the case with it, never count it.
+  std::string step_twin_of;
   std::vector<double> planned_states;   // nominal X/X0 the case lists, down to the profile's lowest state
   int expected_states = 0;
   bool reused = false;

@@ -43,6 +43,7 @@ void set_metadata(CaseRun& r, const Scene& sc, double lowest_state) {
   r.layout_cells = 0;
   for (int n : sc.layout.row_counts) r.layout_cells += n;
   r.per_side = sc.layout.per_side;
+  r.dt_factor = sc.run.dt > 0 ? 0.0 : sc.run.dt_factor;
   // From the case file, as its summary.json says it (a run whose summaries
   // cannot be read keeps the case's reading, not CaseRun's default).
   r.reading = sc.drying.reading == DryingReading::TurgorControlled ? "turgor_controlled" : "prescribed_moisture";

@@ -50,7 +50,7 @@ void claim_porous_keeps_area(const CheckInput& in, const Item& it, Recorder& rec
     std::string m;
     if (s.dried() && !s.dense.empty())
       for (const auto* c : s.porous) {
-        const Comparison cmp = exceeds(in.judged, c, s.dense[0], s.x, area(), "A/A0");
+        const Comparison cmp = exceeds(in.judged, in.twins, c, s.dense[0], s.x, area(), "A/A0");
         v.push_back(cmp.verdict);
         m += (m.empty() ? "" : "; ") + cmp.text;
       }
@@ -67,7 +67,8 @@ void claim_pores_shrink(const CheckInput& in, const Item& it, Recorder& rec) {
     if (s.dried())
       for (const auto* c : s.porous) {
         const double val = value_at(c, s.x, pore);
-        const Margin mg = noise_margin(scatter_of(c, s.x, "pore A/A0"), 0, resolution_spread(in.judged, c, s.x, pore));
+        const Margin mg = noise_margin(scatter_of(c, s.x, "pore A/A0"), 0, resolution_spread(in.judged, c, s.x, pore),
+                                       step_spread(in.twins, c, nullptr, s.x, pore));
         v.push_back(judge(1.0 - val, mg));
         m += (m.empty() ? "" : "; ") + c->variant + " " + fmt(val, 4) + " (margin " + fmt(mg.value, 2) + ")";
       }
@@ -81,7 +82,7 @@ void claim_pores_of_porous_shrink_less(const CheckInput& in, const Item& it, Rec
   each_porous_series(in, it.material, [&](const Series& s, const std::vector<Series>&, const Subject& subject) {
     const bool app = s.dried() && s.lo && s.hi && s.lo != s.hi;
     const Comparison cmp =
-        app ? exceeds(in.judged, s.hi, s.lo, s.x, pore, "pore A/A0") : Comparison{Verdict::NotApplicable, "-", 0};
+        app ? exceeds(in.judged, in.twins, s.hi, s.lo, s.x, pore, "pore A/A0") : Comparison{Verdict::NotApplicable, "-", 0};
     rec.add("claim", claim_text(in.ref, 3), subject(it.material + " " + s.at()), cmp.verdict, cmp.text,
             "pore A/A0 higher at higher porosity", kMarginText, "paper conclusion 3");
   });
@@ -101,12 +102,14 @@ void claim_porosity_falls(const CheckInput& in, const Item& it, Recorder& rec) {
     };
     if (s.dried() && s.lo && s.hi && s.lo != s.hi) {
       for (const auto* c : s.porous) {
-        const Margin mg = noise_margin(por_scatter(c), 0, resolution_spread(in.judged, c, x, por));
+        const Margin mg = noise_margin(por_scatter(c), 0, resolution_spread(in.judged, c, x, por),
+                                       step_spread(in.twins, c, nullptr, x, por));
         v.push_back(judge(1.0 - value_at(c, x, por), mg));
         m += (m.empty() ? "" : "; ") + c->variant + " " + fmt(value_at(c, x, por), 4);
       }
       const Margin mg =
-          noise_margin(por_scatter(s.lo), por_scatter(s.hi), difference_spread(in.judged, s.hi, s.lo, x, por));
+          noise_margin(por_scatter(s.lo), por_scatter(s.hi), difference_spread(in.judged, s.hi, s.lo, x, por),
+                       step_spread(in.twins, s.hi, s.lo, x, por));
       const double d = value_at(s.hi, x, por) - value_at(s.lo, x, por);
       v.push_back(judge(d, mg));
       m += "; " + s.hi->variant + " - " + s.lo->variant + " " + fmt(d, 2) + " (margin " + fmt(mg.value, 2) + ")";
@@ -159,10 +162,11 @@ void claim_grape_shrinks_more(const CheckInput& in, const Item&, Recorder& rec) 
       if (a.material != "apple" || !same_design(a, g) || !same_resolution(a, g)) continue;
       const double x = lowest_common({&a, &g});
       if (!(x > 0 && x < 1)) continue;
-      const Comparison cmp = exceeds(in.judged, &a, &g, x, area(), "A/A0");
+      const Comparison cmp = exceeds(in.judged, in.twins, &a, &g, x, area(), "A/A0");
       v.push_back(cmp.verdict);
       m += (m.empty() ? "" : "; ") + g.scene.substr(0, 6) + " " + g.variant + " @" + fmt(x) + ": apple " +
-           fmt(value_at(&a, x, area()), 4) + " grape " + fmt(value_at(&g, x, area()), 4) + " (" + cmp.verdict.text() + ")";
+           fmt(value_at(&a, x, area()), 4) + " grape " + fmt(value_at(&g, x, area()), 4) + " (margin " + fmt(cmp.margin, 2) + ": " +
+           cmp.verdict.text() + ")";
     }
   }
   rec.add("claim", claim_text(in.ref, 4), "grape vs apple, same case, lowest common state", combine(v),
@@ -195,15 +199,17 @@ void claim_apple_directions(const CheckInput& in, const Item&, Recorder& rec) {
                   value_at(o.dense[0], last->x_nominal, metric) - value_at(o.dense[0], first->x_nominal, metric);
               if (std::isfinite(och) && std::isfinite(ch)) res = std::max(res, std::abs(ch - och));
             }
-        const Verdict vq = judge(sign * ch, noise_margin(sc, 0, res));
+        // With the step alone (the fresh state is every ratio's 1: the end value's move is the change's).
+        const double step = last ? step_spread(in.twins, &d, nullptr, last->x_nominal, metric) : 0;
+        const Verdict vq = judge(sign * ch, noise_margin(sc, 0, res, step));
         v.push_back(vq);
         m += (m.empty() ? "" : "; ") + q + " " + fmt(ch, 2) + " (" + vq.text() + ")";
       }
     }
     rec.add("claim", claim_text(in.ref, 6), of(all.size(), s, "apple dense tissue"), combine(v), m.empty() ? "-" : m,
             "A D P R C decrease, EL increases",
-            "change beyond 2 x standard error over cells at the last state, or beyond the same change's move with "
-            "resolution",
+            "change beyond the largest of 2 x standard error over cells at the last state, the same change's move "
+            "with resolution and its move with the step (step twin)",
             "paper section 4.1");
   }
 }

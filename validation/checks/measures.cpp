@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "case_set.hpp"
+#include "validation/step_twins.hpp"
 
 namespace drycell::validation::measures {
 
@@ -100,6 +101,20 @@ double difference_spread(const std::vector<CaseRun>& runs, const CaseRun* a, con
   return spread;
 }
 
+double step_spread(const std::vector<CaseRun>& twins, const CaseRun* c, const CaseRun* b, double x, const Metric& m) {
+  const CaseRun *tc = step_twin(twins, c), *tb = step_twin(twins, b);
+  auto moved = [&](const CaseRun* run, const CaseRun* twin) {
+    const double d = twin ? value_at(twin, x, m) - value_at(run, x, m) : NAN;
+    return std::isfinite(d) ? d : 0.0;
+  };
+  if (!b) return std::abs(moved(c, tc));
+  if (tc && tb) {
+    const double d = value_at(c, x, m) - value_at(b, x, m), d2 = value_at(tc, x, m) - value_at(tb, x, m);
+    if (std::isfinite(d) && std::isfinite(d2)) return std::abs(d2 - d);
+  }
+  return std::max(std::abs(moved(c, tc)), std::abs(moved(b, tb)));
+}
+
 double value_at(const CaseRun* c, double x, const Metric& m) {
   const StateRow* r = c->at(x);
   return r && r->equilibrium ? m(*r) : NAN;
@@ -112,15 +127,15 @@ std::string claim_text(const Reference& ref, int id) {
 }
 
 const char* const kMarginText =
-    "difference beyond 2 x combined standard error over cells (pores), or beyond the "
-    "same difference's change with resolution; else INCONCLUSIVE";
+    "difference beyond the largest of 2 x combined standard error over cells (pores), the same "
+    "difference's change with resolution and its change with the step (step twins); else INCONCLUSIVE";
 
-Comparison exceeds(const std::vector<CaseRun>& runs, const CaseRun* a, const CaseRun* b, double x, const Metric& m,
-                   const std::string& name) {
+Comparison exceeds(const std::vector<CaseRun>& runs, const std::vector<CaseRun>& twins, const CaseRun* a,
+                   const CaseRun* b, double x, const Metric& m, const std::string& name) {
   Comparison cmp;
   const double va = value_at(a, x, m), vb = value_at(b, x, m);
   const double res = difference_spread(runs, a, b, x, m);
-  const Margin mg = noise_margin(scatter_of(a, x, name), scatter_of(b, x, name), res);
+  const Margin mg = noise_margin(scatter_of(a, x, name), scatter_of(b, x, name), res, step_spread(twins, a, b, x, m));
   cmp.verdict = judge(va - vb, mg);
   cmp.margin = mg.value;
   cmp.text = a->variant + " " + fmt(va, 4) + " vs " + b->variant + " " + fmt(vb, 4) + " (margin " + fmt(mg.value, 2) +

@@ -36,6 +36,12 @@ double resolution_spread(const std::vector<CaseRun>& runs, const CaseRun* c, dou
 // move (resolution_spread); 0 where there is no other resolution.
 double difference_spread(const std::vector<CaseRun>& runs, const CaseRun* a, const CaseRun* b, double x,
                          const Metric& m);
+// How far the metric at state x moves with the step alone: |m(c) - m(twin)|
+// for C's step twin among TWINS, or with B, how far the difference
+// m(c) - m(b) moves when both are taken at the twins' step (one side's
+// twin only: that side's move). 0 where there is no twin (or it did not
+// reach x in equilibrium).
+double step_spread(const std::vector<CaseRun>& twins, const CaseRun* c, const CaseRun* b, double x, const Metric& m);
 // The metric at nominal state x if the case reached it in equilibrium, else NaN.
 double value_at(const CaseRun* c, double x, const Metric& m);
 
@@ -49,8 +55,8 @@ struct Comparison {
   std::string text;
   double margin = 0;
 };
-Comparison exceeds(const std::vector<CaseRun>& runs, const CaseRun* a, const CaseRun* b, double x, const Metric& m,
-                   const std::string& name);
+Comparison exceeds(const std::vector<CaseRun>& runs, const std::vector<CaseRun>& twins, const CaseRun* a,
+                   const CaseRun* b, double x, const Metric& m, const std::string& name);
 
 // A material's porosity series among the judged cases at one resolution,
 // compared at the lowest state all of them reached.

@@ -23,7 +23,8 @@ enum class Scope {
 
 struct CheckInput {
   const std::vector<CaseRun>& all;     // every case
-  const std::vector<CaseRun>& judged;  // the cases of cfg.judged_reading
+  const std::vector<CaseRun>& judged;  // the cases of cfg.judged_reading, step twins left out
+  const std::vector<CaseRun>& twins;   // the step twins of judged cases (validation/step_twins.hpp)
   const Reference& ref;
   const CheckConfig& cfg;
 };

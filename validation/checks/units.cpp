@@ -61,10 +61,11 @@ std::vector<CheckResult> run_checks(const std::vector<CaseRun>& all_runs, const 
   std::vector<CheckResult> out;
   Recorder rec(out, cfg);
   // Literature and the paper's claims are judged on the profile's reading only.
-  std::vector<CaseRun> judged;
+  // A step twin is a noise measure of its case, not one more case to compare.
+  std::vector<CaseRun> judged, twins;
   for (const auto& c : all_runs)
-    if (c.reading == cfg.judged_reading) judged.push_back(c);
-  const CheckInput in{all_runs, judged, ref, cfg};
+    if (c.reading == cfg.judged_reading) (c.step_twin_of.empty() ? judged : twins).push_back(c);
+  const CheckInput in{all_runs, judged, twins, ref, cfg};
 
   // Cases of the other drying reading run beside the judged ones for the
   // report's side-by-side comparison: their health is reported in groups of
