@@ -34,6 +34,18 @@ inline validation::CaseRun synthetic_tissue(const std::string& mat, const std::s
   c.material = mat, c.scene = "tissue", c.variant = variant, c.resolution = "quick";
   c.expected_states = 3;
   for (double x : {1.0, 0.6, 0.3}) c.states.push_back(synthetic_row(x, 1 - shrink * (1 - x)));
+  // A measured, tight scatter (39 cells, 10 pores, +-0.002 about each mean:
+  // margins of some 1e-3): with none a claim has no noise to be judged by
+  // and is INCONCLUSIVE whatever the difference (judge()).
+  for (auto& r : c.states) {
+    const std::pair<const char*, double> cell_metrics[] = {{"A/A0", r.A},   {"D/D0", r.D},     {"P/P0", r.P},
+                                                           {"R/R0", r.R},   {"EL/EL0", r.EL},  {"C/C0", r.C}};
+    for (const auto& [name, mean] : cell_metrics) {
+      auto& v = r.cell_norm[name];
+      for (int k = 0; k < 39; ++k) v.push_back(mean + ((k % 2) ? 0.002 : -0.002));
+    }
+    for (int k = 0; k < 10; ++k) r.pore_A_norm_each.push_back(r.pore_A_norm + ((k % 2) ? 0.002 : -0.002));
+  }
   return c;
 }
 

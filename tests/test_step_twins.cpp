@@ -91,8 +91,10 @@ TEST(StepTwins, AComparisonThatMovesWithTheStepDecidesNothing) {
   const CaseRun apple = single_cell("apple", 0.80686), grape = single_cell("grape", 0.81068);
   const std::vector<CaseRun> bare = {apple, grape};
   CheckResult r = claim4(bare);
-  EXPECT_EQ(r.verdict, "FAIL") << r.measured;  // decided against a margin of 0
-  EXPECT_NE(r.measured.find("margin 0:"), std::string::npos) << r.measured;
+  // Without twins nothing measures a single cell's noise: no verdict (it was
+  // FAIL against a margin of 0).
+  EXPECT_EQ(r.verdict, "INCONCLUSIVE") << r.measured;
+  EXPECT_NE(r.measured.find("no noise measured: INCONCLUSIVE"), std::string::npos) << r.measured;
   // Twins at dt_factor 0.6 that reverse the difference: the step moves it by 5.8e-3.
   std::vector<CaseRun> runs = {apple, grape, twin_of(apple, 0.8130), twin_of(grape, 0.8110)};
   r = claim4(runs);

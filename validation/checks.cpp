@@ -43,15 +43,18 @@ Margin noise_margin(double scatter_a, double scatter_b, double resolution, doubl
   Margin mg;
   const double a = std::isfinite(scatter_a) ? scatter_a : 0, b = std::isfinite(scatter_b) ? scatter_b : 0;
   mg.scatter = 2.0 * std::sqrt(a * a + b * b);
-  mg.resolution = resolution;
+  mg.resolution = std::isfinite(resolution) ? resolution : 0;
   mg.step = std::isfinite(step) ? step : 0;
   mg.value = std::max({mg.scatter, mg.resolution, mg.step});
+  mg.measured = std::isfinite(scatter_a) || std::isfinite(scatter_b) || std::isfinite(resolution) || std::isfinite(step);
   return mg;
 }
 
 Verdict judge(double excess, const Margin& m) {
   if (!std::isfinite(excess)) return Verdict::NotApplicable;
-  if (std::abs(excess) <= m.value) return Verdict::Inconclusive;
+  // No noise measured at all (one sample, one resolution, no step twin): a
+  // difference of any size is not shown to exceed the run's own noise.
+  if (!m.measured || std::abs(excess) <= m.value) return Verdict::Inconclusive;
   return excess > 0 ? Verdict::Pass : Verdict::Fail;
 }
 

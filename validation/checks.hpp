@@ -49,9 +49,12 @@ const std::vector<std::string>& check_groups();
 // means compared (cells or pores of each tissue: about 95 %), the change of
 // the same comparison between two resolutions of the case, or its change
 // with the step alone (the step twins, validation/step_twins.hpp),
-// whichever is largest. A difference within it decides nothing.
+// whichever is largest. A difference within it decides nothing, and so does
+// any difference where none of the three was measured (each term NaN: one
+// sample, one resolution, no twin): judge() is then INCONCLUSIVE.
 struct Margin {
   double scatter = 0, resolution = 0, step = 0, value = 0;
+  bool measured = true;
 };
 Margin noise_margin(double scatter_a, double scatter_b, double resolution, double step = 0);
 // PASS when excess (the claimed difference, positive when the claim holds)

@@ -70,7 +70,7 @@ void claim_pores_shrink(const CheckInput& in, const Item& it, Recorder& rec) {
         const Margin mg = noise_margin(scatter_of(c, s.x, "pore A/A0"), 0, resolution_spread(in.judged, c, s.x, pore),
                                        step_spread(in.twins, c, nullptr, s.x, pore));
         v.push_back(judge(1.0 - val, mg));
-        m += (m.empty() ? "" : "; ") + c->variant + " " + fmt(val, 4) + " (margin " + fmt(mg.value, 2) + ")";
+        m += (m.empty() ? "" : "; ") + c->variant + " " + fmt(val, 4) + " (" + margin_text(mg) + ")";
       }
     rec.add("claim", claim_text(in.ref, 2), subject(it.material + " porous tissues " + s.at()), combine(v), m.empty() ? "-" : m,
             "pore A/A0 < 1", kMarginText, "paper conclusion 2");
@@ -82,7 +82,7 @@ void claim_pores_of_porous_shrink_less(const CheckInput& in, const Item& it, Rec
   each_porous_series(in, it.material, [&](const Series& s, const std::vector<Series>&, const Subject& subject) {
     const bool app = s.dried() && s.lo && s.hi && s.lo != s.hi;
     const Comparison cmp =
-        app ? exceeds(in.judged, in.twins, s.hi, s.lo, s.x, pore, "pore A/A0") : Comparison{Verdict::NotApplicable, "-", 0};
+        app ? exceeds(in.judged, in.twins, s.hi, s.lo, s.x, pore, "pore A/A0") : Comparison{Verdict::NotApplicable, "-", 0, "-"};
     rec.add("claim", claim_text(in.ref, 3), subject(it.material + " " + s.at()), cmp.verdict, cmp.text,
             "pore A/A0 higher at higher porosity", kMarginText, "paper conclusion 3");
   });
@@ -112,7 +112,7 @@ void claim_porosity_falls(const CheckInput& in, const Item& it, Recorder& rec) {
                        step_spread(in.twins, s.hi, s.lo, x, por));
       const double d = value_at(s.hi, x, por) - value_at(s.lo, x, por);
       v.push_back(judge(d, mg));
-      m += "; " + s.hi->variant + " - " + s.lo->variant + " " + fmt(d, 2) + " (margin " + fmt(mg.value, 2) + ")";
+      m += "; " + s.hi->variant + " - " + s.lo->variant + " " + fmt(d, 2) + " (" + margin_text(mg) + ")";
     }
     rec.add("claim", claim_text(in.ref, 5), subject(it.material + " " + s.at()), combine(v), m.empty() ? "-" : m,
             "porosity/porosity0 < 1, lowest for the least porous", kMarginText, "paper conclusion 5");
@@ -131,20 +131,19 @@ void claim_perimeter_independent(const CheckInput& in, const Item& it, Recorder&
     return n >= 2 ? pmax - pmin : NAN;
   };
   each_porous_series(in, it.material, [&](const Series& s, const std::vector<Series>& all, const Subject& subject) {
-    double pmin = 1e9, pmax = -1e9, worst_scatter = 0;
+    double pmin = 1e9, pmax = -1e9, worst_scatter = NAN;  // NaN: no tissue with cell scatter
     for (const auto* c : s.both) {
       const double v = value_at(c, s.x, P);
       if (std::isfinite(v)) pmin = std::min(pmin, v), pmax = std::max(pmax, v);
       const double sc = scatter_of(c, s.x, "P/P0");
-      if (std::isfinite(sc)) worst_scatter = std::max(worst_scatter, sc);
+      if (std::isfinite(sc)) worst_scatter = std::fmax(worst_scatter, sc);
     }
     const bool app = s.both.size() >= 2 && s.dried() && pmax >= pmin;
-    const Margin mg = noise_margin(worst_scatter, worst_scatter, app ? series_spread(all, s, spread_of) : 0);
+    const Margin mg = noise_margin(worst_scatter, worst_scatter, app ? series_spread(all, s, spread_of) : NAN);
     const double spread = pmax - pmin;
     rec.add("claim", claim_text(in.ref, 7), subject(it.material + " tissues " + s.at()),
             app ? judge(in.cfg.perimeter_spread - spread, mg) : Verdict::NotApplicable,
-            app ? "P/P0 spread " + fmt(spread) + " (" + fmt(pmin) + " to " + fmt(pmax) + "; margin " + fmt(mg.value, 2) +
-                      ")"
+            app ? "P/P0 spread " + fmt(spread) + " (" + fmt(pmin) + " to " + fmt(pmax) + "; " + margin_text(mg) + ")"
                 : "-",
             "spread across porosities below " + fmt(in.cfg.perimeter_spread), kMarginText,
             "'hardly affected': 2 points, small against the ~15 % perimeter drop expected at X/X0=0.3",
@@ -165,7 +164,7 @@ void claim_grape_shrinks_more(const CheckInput& in, const Item&, Recorder& rec) 
       const Comparison cmp = exceeds(in.judged, in.twins, &a, &g, x, area(), "A/A0");
       v.push_back(cmp.verdict);
       m += (m.empty() ? "" : "; ") + g.scene.substr(0, 6) + " " + g.variant + " @" + fmt(x) + ": apple " +
-           fmt(value_at(&a, x, area()), 4) + " grape " + fmt(value_at(&g, x, area()), 4) + " (margin " + fmt(cmp.margin, 2) + ": " +
+           fmt(value_at(&a, x, area()), 4) + " grape " + fmt(value_at(&g, x, area()), 4) + " (" + cmp.margin_text + ": " +
            cmp.verdict.text() + ")";
     }
   }
@@ -191,16 +190,16 @@ void claim_apple_directions(const CheckInput& in, const Item&, Recorder& rec) {
         const double ch = change_over(d, metric, 0, false);
         const double sc = last ? scatter_of(&d, last->x_nominal, q) : NAN;
         // The same change to the same state at the other resolutions.
-        double res = 0;
+        double res = NAN;  // not measured until another resolution gives it
         if (last)
           for (const Series& o : all)
             if (&o != &s && !o.dense.empty()) {
               const double och =
                   value_at(o.dense[0], last->x_nominal, metric) - value_at(o.dense[0], first->x_nominal, metric);
-              if (std::isfinite(och) && std::isfinite(ch)) res = std::max(res, std::abs(ch - och));
+              if (std::isfinite(och) && std::isfinite(ch)) res = std::fmax(res, std::abs(ch - och));
             }
         // With the step alone (the fresh state is every ratio's 1: the end value's move is the change's).
-        const double step = last ? step_spread(in.twins, &d, nullptr, last->x_nominal, metric) : 0;
+        const double step = last ? step_spread(in.twins, &d, nullptr, last->x_nominal, metric) : NAN;
         const Verdict vq = judge(sign * ch, noise_margin(sc, 0, res, step));
         v.push_back(vq);
         m += (m.empty() ? "" : "; ") + q + " " + fmt(ch, 2) + " (" + vq.text() + ")";

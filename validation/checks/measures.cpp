@@ -73,46 +73,45 @@ double scatter_of(const CaseRun* c, double x, const std::string& metric) {
 
 double resolution_spread(const std::vector<CaseRun>& runs, const CaseRun* c, double x, const Metric& m) {
   const StateRow* r = c->at(x);
-  if (!r || !r->equilibrium) return 0;
-  double spread = 0;
+  if (!r || !r->equilibrium) return NAN;
+  double spread = NAN;
   for (const auto& o : runs)
     if (&o != c && o.material == c->material && same_design(o, *c) && !same_resolution(o, *c))
-      if (const StateRow* q = o.at(x); q && q->equilibrium) spread = std::max(spread, std::abs(m(*q) - m(*r)));
+      if (const StateRow* q = o.at(x); q && q->equilibrium) spread = std::fmax(spread, std::abs(m(*q) - m(*r)));
   return spread;
 }
 
 double difference_spread(const std::vector<CaseRun>& runs, const CaseRun* a, const CaseRun* b, double x,
                          const Metric& m) {
   const double d = value_at(a, x, m) - value_at(b, x, m);
-  if (!std::isfinite(d)) return 0;
-  double spread = 0;
+  if (!std::isfinite(d)) return NAN;
+  double spread = NAN;
   bool paired = false;
   for (const auto& a2 : runs) {
     if (a2.material != a->material || !same_design(a2, *a) || same_resolution(a2, *a)) continue;
     for (const auto& b2 : runs) {
       if (b2.material != b->material || !same_design(b2, *b) || !same_resolution(b2, a2) || &b2 == &a2) continue;
       const double d2 = value_at(&a2, x, m) - value_at(&b2, x, m);
-      if (std::isfinite(d2)) spread = std::max(spread, std::abs(d - d2)), paired = true;
+      if (std::isfinite(d2)) spread = std::fmax(spread, std::abs(d - d2)), paired = true;
     }
   }
   // One side only ran at another resolution: its own move is the one known
   // (the other side may share it or not).
-  if (!paired) spread = std::max(resolution_spread(runs, a, x, m), resolution_spread(runs, b, x, m));
+  if (!paired) spread = std::fmax(resolution_spread(runs, a, x, m), resolution_spread(runs, b, x, m));
   return spread;
 }
 
 double step_spread(const std::vector<CaseRun>& twins, const CaseRun* c, const CaseRun* b, double x, const Metric& m) {
   const CaseRun *tc = step_twin(twins, c), *tb = step_twin(twins, b);
-  auto moved = [&](const CaseRun* run, const CaseRun* twin) {
-    const double d = twin ? value_at(twin, x, m) - value_at(run, x, m) : NAN;
-    return std::isfinite(d) ? d : 0.0;
+  auto moved = [&](const CaseRun* run, const CaseRun* twin) {  // NaN: not measured
+    return twin ? std::abs(value_at(twin, x, m) - value_at(run, x, m)) : NAN;
   };
-  if (!b) return std::abs(moved(c, tc));
+  if (!b) return moved(c, tc);
   if (tc && tb) {
     const double d = value_at(c, x, m) - value_at(b, x, m), d2 = value_at(tc, x, m) - value_at(tb, x, m);
     if (std::isfinite(d) && std::isfinite(d2)) return std::abs(d2 - d);
   }
-  return std::max(std::abs(moved(c, tc)), std::abs(moved(b, tb)));
+  return std::fmax(moved(c, tc), moved(b, tb));
 }
 
 double value_at(const CaseRun* c, double x, const Metric& m) {
@@ -130,6 +129,8 @@ const char* const kMarginText =
     "difference beyond the largest of 2 x combined standard error over cells (pores), the same "
     "difference's change with resolution and its change with the step (step twins); else INCONCLUSIVE";
 
+std::string margin_text(const Margin& m) { return m.measured ? "margin " + fmt(m.value, 2) : "no noise measured"; }
+
 Comparison exceeds(const std::vector<CaseRun>& runs, const std::vector<CaseRun>& twins, const CaseRun* a,
                    const CaseRun* b, double x, const Metric& m, const std::string& name) {
   Comparison cmp;
@@ -138,8 +139,9 @@ Comparison exceeds(const std::vector<CaseRun>& runs, const std::vector<CaseRun>&
   const Margin mg = noise_margin(scatter_of(a, x, name), scatter_of(b, x, name), res, step_spread(twins, a, b, x, m));
   cmp.verdict = judge(va - vb, mg);
   cmp.margin = mg.value;
-  cmp.text = a->variant + " " + fmt(va, 4) + " vs " + b->variant + " " + fmt(vb, 4) + " (margin " + fmt(mg.value, 2) +
-             ": " + cmp.verdict.text() + ")";
+  cmp.margin_text = margin_text(mg);
+  cmp.text = a->variant + " " + fmt(va, 4) + " vs " + b->variant + " " + fmt(vb, 4) + " (" + cmp.margin_text + ": " +
+             cmp.verdict.text() + ")";
   return cmp;
 }
 
@@ -177,11 +179,11 @@ std::vector<Series> series_by_resolution(const std::vector<CaseRun>& runs, const
 double series_spread(const std::vector<Series>& all, const Series& s,
                      const std::function<double(const Series&, double)>& q) {
   const double v = q(s, s.x);
-  if (!std::isfinite(v)) return 0;
-  double spread = 0;
+  if (!std::isfinite(v)) return NAN;
+  double spread = NAN;
   for (const auto& o : all)
     if (&o != &s)
-      if (const double w = q(o, s.x); std::isfinite(w)) spread = std::max(spread, std::abs(v - w));
+      if (const double w = q(o, s.x); std::isfinite(w)) spread = std::fmax(spread, std::abs(v - w));
   return spread;
 }
 

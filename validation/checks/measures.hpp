@@ -28,18 +28,20 @@ double standard_error(const std::vector<double>& v);
 double scatter_of(const CaseRun* c, double x, const std::string& metric);
 // How far the metric at state x moves between this case and the same design
 // at another resolution among `runs`: noise a claim on the value must exceed.
+// Every spread below is NaN where it has nothing to compare (not measured:
+// noise_margin tells that from a measured 0).
 double resolution_spread(const std::vector<CaseRun>& runs, const CaseRun* c, double x, const Metric& m);
 // The same for a difference a - b of two cases at one resolution: how far
 // m(a) - m(b) at state x moves when both designs are taken at another
 // resolution among `runs` (a shift both sides share is not noise on the
 // difference); where another resolution has one side only, that side's
-// move (resolution_spread); 0 where there is no other resolution.
+// move (resolution_spread); NaN where there is no other resolution.
 double difference_spread(const std::vector<CaseRun>& runs, const CaseRun* a, const CaseRun* b, double x,
                          const Metric& m);
 // How far the metric at state x moves with the step alone: |m(c) - m(twin)|
 // for C's step twin among TWINS, or with B, how far the difference
 // m(c) - m(b) moves when both are taken at the twins' step (one side's
-// twin only: that side's move). 0 where there is no twin (or it did not
+// twin only: that side's move). NaN where there is no twin (or it did not
 // reach x in equilibrium).
 double step_spread(const std::vector<CaseRun>& twins, const CaseRun* c, const CaseRun* b, double x, const Metric& m);
 // The metric at nominal state x if the case reached it in equilibrium, else NaN.
@@ -54,7 +56,10 @@ struct Comparison {
   Verdict verdict;
   std::string text;
   double margin = 0;
+  std::string margin_text;  // margin_text() of its margin
 };
+// "margin 0.0035", or "no noise measured" (judge() then gives INCONCLUSIVE).
+std::string margin_text(const Margin& m);
 Comparison exceeds(const std::vector<CaseRun>& runs, const std::vector<CaseRun>& twins, const CaseRun* a,
                    const CaseRun* b, double x, const Metric& m, const std::string& name);
 
