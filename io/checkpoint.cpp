@@ -16,8 +16,9 @@ namespace {
 // Version 2 adds the checksum and the neighbour-list build count; version 3
 // drops the finished states' folder names (state_folder_name gives them);
 // version 4 adds each cell's adaptive-ramp wait; version 5 the checkpoint at
-// a state's start (a sweep cut short by --lowest-state).
-constexpr char kMagic[8] = {'D', 'R', 'Y', 'C', 'K', 'P', 'T', '5'};
+// a state's start (a sweep cut short by --lowest-state); version 6 the
+// density each cell's wait began at.
+constexpr char kMagic[8] = {'D', 'R', 'Y', 'C', 'K', 'P', 'T', '6'};
 
 // Saving and loading go through the same field lists below (state_fields,
 // checkpoint_fields), once with Out and once with In: a field added there is
@@ -146,7 +147,7 @@ void state_fields(A& a, S& s) {
   a.count(static_cast<std::int64_t>(s.cells.size()), "cells");
   for (auto& c : s.cells) {
     a.pod(c.Z), a.pod(c.Z_prev), a.pod(c.dZdt), a.pod(c.P_T), a.pod(c.Pi), a.pod(c.x_over_x0), a.pod(c.dx_dt);
-    a.pod(c.wait);
+    a.pod(c.wait), a.pod(c.wait_density_start);
     a.vec(c.L0), a.vec(c.L_turgid), a.vec(c.theta0), a.pod(c.wall_mass_fresh), a.vec(c.fluid_mass_fresh);
     a.pod(c.area), a.pod(c.perimeter), a.pod(c.lambda_mean);
   }

@@ -55,7 +55,8 @@ void pace_dryness(State& s, const DryingControl& d, double x_from, double x_to, 
     c.dx_dt = 0;
     if (left == 0 || rate == 0) {
       c.wait = 0;
-    } else if (left < 0 && cell_density_ratio(s, c) < d.density_floor) {
+    } else if (const double rho = cell_density_ratio(s, c); left < 0 && rho < d.density_floor) {
+      if (c.wait == 0) c.wait_density_start = rho;
       c.wait += dt;  // only drying waits: water leaving a cell lowers its density
     } else {
       c.wait = 0;

@@ -20,9 +20,10 @@ Diagnostic physical_limit(const State& s, int k, double x_to, const DryingContro
   d.message = "physical_limit at step " + std::to_string(s.step) + ", t = " + std::to_string(s.time) + " s, cell " +
               std::to_string(k) + ": water removal waited " + std::to_string(c.wait) + " s at X/X0 = " +
               std::to_string(c.x_over_x0) + " (target " + std::to_string(x_to) + "), its fluid's mean rho/rho0 " +
-              std::to_string(d.value) + " below the floor " + std::to_string(dry.density_floor) + " (lowest " +
+              std::to_string(d.value) + " below the floor " + std::to_string(dry.density_floor) + " (" +
+              std::to_string(c.wait_density_start) + " when the wait began; lowest " +
               std::to_string(cell_lowest_density_ratio(s, c)) + ", mean pressure " + std::to_string(pressure) +
-              " Pa): the wall does not close around less fluid";
+              " Pa): the wall does not close around less fluid within the wait limit";
   return d;
 }
 

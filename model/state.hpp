@@ -50,6 +50,7 @@ struct Cell {
   double x_over_x0 = 1;  // dryness X/X0 the cell is driven to now
   double dx_dt = 0;      // its rate while a drying ramp runs (1/s)
   double wait = 0;       // adaptive ramp: time its water removal has waited on the density floor (s)
+  double wait_density_start = 0;  // its fluid's mean rho/rho0 when that wait began (did the wall close since?)
   std::vector<double> L0;        // undeformed element lengths; element e = (e, e+1)
   std::vector<double> L_turgid;  // L'0: element lengths at fresh equilibrium
   std::vector<double> theta0;    // reference external angle at each wall particle

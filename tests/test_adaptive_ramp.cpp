@@ -161,6 +161,13 @@ TEST(AdaptiveRamp, AWallThatCannotCloseIsAPhysicalLimit) {
   const double x = sim.state().cells[0].x_over_x0;
   EXPECT_GT(x, 0.9);  // stopped about 5 % of the water in, not at the target
   EXPECT_NE(r.diag.message.find("the wall does not close around less fluid"), std::string::npos) << r.diag.message;
+  // How far the wall closed during the wait, measured: here not at all (no
+  // force acts; the step that crossed the floor took its last water after it).
+  const double began = sim.state().cells[0].wait_density_start;
+  EXPECT_LT(began, 0.95);
+  EXPECT_GT(began, 0.9495);
+  EXPECT_LE(r.diag.value, began);
+  EXPECT_NE(r.diag.message.find(std::to_string(began) + " when the wait began"), std::string::npos) << r.diag.message;
   EXPECT_NE(r.diag.message.find("target 0.6"), std::string::npos) << r.diag.message;
   // About wait_limit after the floor was crossed: the floor is crossed after
   // 5 % of 0.4 in 2e-5 s, i.e. 2.5e-6 s in.
