@@ -120,22 +120,57 @@ TEST(StepTwins, ATwinIsNoiseNotAnotherCase) {
   const CaseRun apple = single_cell("apple", 0.80686), grape = single_cell("grape", 0.81068);
   const std::vector<CaseRun> runs = {apple, grape, twin_of(apple, 0.80684), twin_of(grape, 0.81416)};
   const CheckResult r = claim4(runs);
+  ASSERT_NE(r.measured.find("single x08"), std::string::npos) << r.measured;
+  EXPECT_EQ(r.verdict, "FAIL") << r.measured;
   EXPECT_EQ(r.measured.find("single x08", r.measured.find("single x08") + 1), std::string::npos) << r.measured;
   static const Reference ref = load_reference(test::source_path("reference_data"));
   bool twin_moisture = false;
   for (const auto& c : run_checks(runs, ref, prescribed()))
-    twin_moisture = twin_moisture || (c.group == "moisture" && c.subject.find("apple_x08_quick_dt0p6") != std::string::npos);
+    twin_moisture = twin_moisture || (c.group == "moisture" && c.subject.find("apple_x08_quick_dt0p6") != std::string::npos &&
+                                      c.case_name == "apple_x08_quick_dt0p6 (step twin of apple_x08_quick)");
   EXPECT_TRUE(twin_moisture);
+}
+
+// Claims 2, 6 and 7 on tissues whose cell and pore scatter is not known (one
+// resolution, no twin): nothing measures their noise, so no verdict.
+TEST(StepTwins, TissueClaimsWithNoNoiseMeasuredAreInconclusive) {
+  static const Reference ref = load_reference(test::source_path("reference_data"));
+  auto row = [&](const std::vector<CaseRun>& runs, const std::string& claim, const std::string& subject) {
+    for (const auto& c : run_checks(runs, ref, CheckConfig{}))
+      if (c.group == "claim" && c.check.find(claim) != std::string::npos && c.subject.find(subject) != std::string::npos)
+        return c;
+    return CheckResult{};
+  };
+  auto runs = test::synthetic_healthy();  // a stated scatter: decided
+  EXPECT_EQ(row(runs, "Pores shrink during drying", "apple").verdict, "PASS");
+  EXPECT_EQ(row(runs, "A D P fall during drying", "apple").verdict, "PASS");
+  EXPECT_EQ(row(runs, "Perimeter trends are hardly affected", "apple").verdict, "FAIL");  // P/P0 0.81 to 0.85
+  for (auto& c : runs)
+    for (auto& st : c.states) st.cell_norm.clear(), st.pore_A_norm_each.clear();
+  for (const char* claim : {"Pores shrink during drying", "A D P fall during drying", "Perimeter trends are hardly affected"}) {
+    const CheckResult r = row(runs, claim, "apple");
+    EXPECT_EQ(r.verdict, "INCONCLUSIVE") << claim << ": " << r.measured;
+    EXPECT_NE(r.measured.find("no noise measured"), std::string::npos) << claim << ": " << r.measured;
+  }
+}
+
+// A twin's run folder sits beside its case's; another profile's stability map
+// reads those folders and must not take a twin for one more sweep.
+TEST(StepTwins, ATwinCaseFileIsKnownByItsFolder) {
+  EXPECT_TRUE(is_step_twin_case("/r/runs/validation/quick/step_twin_cases/apple_dense_quick_dt0p6.toml"));
+  EXPECT_FALSE(is_step_twin_case("/r/cases/tissue/apple_dense_quick.toml"));
+  EXPECT_FALSE(is_step_twin_case(""));
 }
 
 TEST(StepTwins, TheTwinsCaseFileDiffersInNameMaterialAndStepOnly) {
   Profile p;
   p.step_twins = {"cases/single_cell/apple_x08_coarse.toml"};
   p.step_twin_dt_factor = 0.6;
-  const fs::path dir = test::fresh_temp_dir("drycell_step_twin_cases");
+  const fs::path dir = test::fresh_temp_dir("drycell_step_twin_cases") / kStepTwinCases;
   const auto twins = write_step_twins(p, DRYCELL_SOURCE_DIR, dir.string());
   ASSERT_EQ(twins.size(), 1u);
   EXPECT_EQ(twins[0].step_twin_of, "apple_x08_coarse");
+  EXPECT_TRUE(is_step_twin_case(twins[0].case_file));
   const fs::path file = dir / "apple_x08_coarse_dt0p6.toml";
   ASSERT_TRUE(fs::exists(file));
   const Scene base = load_scene(test::source_path("cases/single_cell/apple_x08_coarse.toml"));

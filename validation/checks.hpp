@@ -56,7 +56,8 @@ struct Margin {
   double scatter = 0, resolution = 0, step = 0, value = 0;
   bool measured = true;
 };
-Margin noise_margin(double scatter_a, double scatter_b, double resolution, double step = 0);
+// A term given as NaN was not measured (it adds nothing to the value).
+Margin noise_margin(double scatter_a, double scatter_b, double resolution, double step = NAN);
 // PASS when excess (the claimed difference, positive when the claim holds)
 // is beyond the margin, FAIL when it is beyond it the other way, else
 // INCONCLUSIVE; NOT APPLICABLE for NaN.

@@ -62,8 +62,9 @@ int main(int argc, char** argv) {
     ro.lowest_state = prof.lowest_state;
     if (!fs::exists(ro.drycell)) throw drycell::CaseError{ro.drycell, "--build", "drycell program not found"};
     // Each step twin runs beside its case (the same runner, reuse and resume);
-    // the checks take it as that case's noise, the report's figures leave it out.
-    std::vector<CaseRun> twins = write_step_twins(prof, root, ro.runs_dir + "/step_twin_cases");
+    // the checks take it as that case's noise (its health rows named as a
+    // twin); the report's figures and result tables leave it out.
+    std::vector<CaseRun> twins = write_step_twins(prof, root, ro.runs_dir + "/" + kStepTwinCases);
     std::vector<CaseRun> all = runs;
     all.insert(all.end(), twins.begin(), twins.end());
     run_cases(all, ro);

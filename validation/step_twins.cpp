@@ -22,6 +22,10 @@ std::string toml_string(const std::string& s) {
 }
 }  // namespace
 
+bool is_step_twin_case(const std::string& case_file) {
+  return fs::path(case_file).parent_path().filename() == kStepTwinCases;
+}
+
 std::string step_twin_name(const std::string& case_name, double dt_factor) {
   return case_name + "_dt" + study::file_tag(dt_factor);
 }

@@ -13,6 +13,11 @@
 
 namespace drycell::validation {
 
+// The folder (under a profile's run folder) its twins' case files go in.
+inline constexpr const char* kStepTwinCases = "step_twin_cases";
+// True for a case file written there: a twin, whatever its run folder says.
+bool is_step_twin_case(const std::string& case_file);
+
 // The twin's [case] name: "<name>_dt<factor>", e.g. apple_x08_quick_dt0p6.
 std::string step_twin_name(const std::string& case_name, double dt_factor);
 
@@ -20,7 +25,9 @@ std::string step_twin_name(const std::string& case_name, double dt_factor);
 // the same text is left as it is, so its run stays current) and returns one
 // unrun CaseRun per twin, case_file relative to ROOT. Throws CaseError (the
 // case file, [run] dt, reason) for a case with a fixed step or one already at
-// the twin's dt_factor: its twin would measure nothing.
+// the twin's dt_factor: its twin would measure nothing; and for a case whose
+// [case] name, material or [run] dt_factor is not on a line of its own
+// (study::set_key edits lines, it adds none: the library's cases have all three).
 std::vector<CaseRun> write_step_twins(const Profile& p, const std::string& root, const std::string& cases_dir);
 
 // After run_cases: each twin takes the variant and resolution label of the

@@ -1,8 +1,9 @@
 // The paper's claims about its model (reference_data/paper_claims.csv), one
 // unit each. A claim compares means at the lowest state every case compared
 // reached; the difference must exceed the noise margin (noise_margin: cell or
-// pore scatter, or the same comparison at another resolution), or the verdict
-// is INCONCLUSIVE. X/X0 is nominal here and held by the cells under
+// pore scatter, the same comparison at another resolution, its move with the
+// step in a step twin), or the verdict is INCONCLUSIVE (also when none of
+// those was measured). X/X0 is nominal here and held by the cells under
 // prescribed moisture (the moisture check says whether it is).
 #include <algorithm>
 #include <functional>
@@ -67,7 +68,7 @@ void claim_pores_shrink(const CheckInput& in, const Item& it, Recorder& rec) {
     if (s.dried())
       for (const auto* c : s.porous) {
         const double val = value_at(c, s.x, pore);
-        const Margin mg = noise_margin(scatter_of(c, s.x, "pore A/A0"), 0, resolution_spread(in.judged, c, s.x, pore),
+        const Margin mg = noise_margin(scatter_of(c, s.x, "pore A/A0"), NAN, resolution_spread(in.judged, c, s.x, pore),
                                        step_spread(in.twins, c, nullptr, s.x, pore));
         v.push_back(judge(1.0 - val, mg));
         m += (m.empty() ? "" : "; ") + c->variant + " " + fmt(val, 4) + " (" + margin_text(mg) + ")";
@@ -102,10 +103,10 @@ void claim_porosity_falls(const CheckInput& in, const Item& it, Recorder& rec) {
     };
     if (s.dried() && s.lo && s.hi && s.lo != s.hi) {
       for (const auto* c : s.porous) {
-        const Margin mg = noise_margin(por_scatter(c), 0, resolution_spread(in.judged, c, x, por),
+        const Margin mg = noise_margin(por_scatter(c), NAN, resolution_spread(in.judged, c, x, por),
                                        step_spread(in.twins, c, nullptr, x, por));
         v.push_back(judge(1.0 - value_at(c, x, por), mg));
-        m += (m.empty() ? "" : "; ") + c->variant + " " + fmt(value_at(c, x, por), 4);
+        m += (m.empty() ? "" : "; ") + c->variant + " " + fmt(value_at(c, x, por), 4) + " (" + margin_text(mg) + ")";
       }
       const Margin mg =
           noise_margin(por_scatter(s.lo), por_scatter(s.hi), difference_spread(in.judged, s.hi, s.lo, x, por),
@@ -131,15 +132,16 @@ void claim_perimeter_independent(const CheckInput& in, const Item& it, Recorder&
     return n >= 2 ? pmax - pmin : NAN;
   };
   each_porous_series(in, it.material, [&](const Series& s, const std::vector<Series>& all, const Subject& subject) {
-    double pmin = 1e9, pmax = -1e9, worst_scatter = NAN;  // NaN: no tissue with cell scatter
+    double pmin = 1e9, pmax = -1e9, worst_scatter = NAN, step = NAN;  // NaN: not measured
     for (const auto* c : s.both) {
       const double v = value_at(c, s.x, P);
       if (std::isfinite(v)) pmin = std::min(pmin, v), pmax = std::max(pmax, v);
       const double sc = scatter_of(c, s.x, "P/P0");
       if (std::isfinite(sc)) worst_scatter = std::fmax(worst_scatter, sc);
+      step = std::fmax(step, step_spread(in.twins, c, nullptr, s.x, P));  // a tissue's own move with the step
     }
     const bool app = s.both.size() >= 2 && s.dried() && pmax >= pmin;
-    const Margin mg = noise_margin(worst_scatter, worst_scatter, app ? series_spread(all, s, spread_of) : NAN);
+    const Margin mg = noise_margin(worst_scatter, worst_scatter, app ? series_spread(all, s, spread_of) : NAN, step);
     const double spread = pmax - pmin;
     rec.add("claim", claim_text(in.ref, 7), subject(it.material + " tissues " + s.at()),
             app ? judge(in.cfg.perimeter_spread - spread, mg) : Verdict::NotApplicable,
@@ -200,9 +202,10 @@ void claim_apple_directions(const CheckInput& in, const Item&, Recorder& rec) {
             }
         // With the step alone (the fresh state is every ratio's 1: the end value's move is the change's).
         const double step = last ? step_spread(in.twins, &d, nullptr, last->x_nominal, metric) : NAN;
-        const Verdict vq = judge(sign * ch, noise_margin(sc, 0, res, step));
+        const Margin mg = noise_margin(sc, NAN, res, step);
+        const Verdict vq = judge(sign * ch, mg);
         v.push_back(vq);
-        m += (m.empty() ? "" : "; ") + q + " " + fmt(ch, 2) + " (" + vq.text() + ")";
+        m += (m.empty() ? "" : "; ") + q + " " + fmt(ch, 2) + " (" + margin_text(mg) + ": " + vq.text() + ")";
       }
     }
     rec.add("claim", claim_text(in.ref, 6), of(all.size(), s, "apple dense tissue"), combine(v), m.empty() ? "-" : m,

@@ -61,8 +61,8 @@ double standard_error(const std::vector<double>& v) {
   return std::sqrt(var / n);
 }
 
-// 0 where there is one sample only (a single cell): then only the
-// resolution term can give a margin.
+// NaN where there is one sample only (a single cell): not measured, so only
+// the resolution or step term can give a margin.
 double scatter_of(const CaseRun* c, double x, const std::string& metric) {
   const StateRow* r = c->at(x);
   if (!r) return NAN;

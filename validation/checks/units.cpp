@@ -73,7 +73,8 @@ std::vector<CheckResult> run_checks(const std::vector<CaseRun>& all_runs, const 
   // profile, so a profile is judged on the reading it names.
   for (const auto& c : all_runs) {
     rec.set_group_suffix(c.reading != cfg.judged_reading ? "_other_reading" : "");
-    rec.set_case(c.name);
+    // A twin's rows say whose twin it is: the report's tables list only the cases.
+    rec.set_case(c.step_twin_of.empty() ? c.name : c.name + " (step twin of " + c.step_twin_of + ")");
     Item item;
     item.run = &c;
     run_scope(Scope::Case, in, item, rec);

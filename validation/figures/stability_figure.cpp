@@ -11,6 +11,7 @@
 #include "series.hpp"
 #include "validation/checks/case_set.hpp"
 #include "validation/runner.hpp"
+#include "validation/step_twins.hpp"
 
 namespace drycell::validation {
 namespace fs = std::filesystem;
@@ -111,7 +112,9 @@ std::vector<std::pair<CaseRun, std::string>> stability_runs(const std::vector<Ca
     for (const auto& c : fs::directory_iterator(prof)) dirs.push_back(c.path());
     std::sort(dirs.begin(), dirs.end());
     for (const auto& d : dirs)
-      if (auto r = read_folder(d); r && r->scene == "tissue" && !r->states.empty() && r->states.front().cells >= 2)
+      // A step twin is another profile's noise measure, not one more sweep of its series.
+      if (auto r = read_folder(d); r && r->scene == "tissue" && !r->states.empty() && r->states.front().cells >= 2 &&
+                                   !is_step_twin_case(r->case_file))
         theirs.push_back(std::move(*r));
     // Of each material's porosity series: the dense tissues and the most porous level.
     for (const char* m : {"apple", "grape"}) {
