@@ -64,12 +64,12 @@ int main(int argc, char** argv) {
     // Each step twin runs beside its case (the same runner, reuse and resume);
     // the checks take it as that case's noise (its health rows named as a
     // twin); the report's figures and result tables leave it out.
-    std::vector<CaseRun> twins = write_step_twins(prof, root, ro.runs_dir + "/" + kStepTwinCases);
-    std::vector<CaseRun> all = runs;
-    all.insert(all.end(), twins.begin(), twins.end());
-    run_cases(all, ro);
-    std::copy(all.begin(), all.begin() + static_cast<long>(runs.size()), runs.begin());
-    std::copy(all.begin() + static_cast<long>(runs.size()), all.end(), twins.begin());
+    const auto n_cases = static_cast<long>(runs.size());
+    const std::vector<CaseRun> written = write_step_twins(prof, root, ro.runs_dir + "/" + kStepTwinCases);
+    runs.insert(runs.end(), written.begin(), written.end());
+    run_cases(runs, ro);
+    std::vector<CaseRun> twins(runs.begin() + n_cases, runs.end());
+    runs.resize(static_cast<size_t>(n_cases));
     adopt_primaries(twins, runs);
     // The accuracy-cost study the profile names (bench/accuracy/*.toml); its
     // runs live in runs/accuracy/<study>, shared with drycell-accuracy.

@@ -83,7 +83,7 @@ void claim_pores_of_porous_shrink_less(const CheckInput& in, const Item& it, Rec
   each_porous_series(in, it.material, [&](const Series& s, const std::vector<Series>&, const Subject& subject) {
     const bool app = s.dried() && s.lo && s.hi && s.lo != s.hi;
     const Comparison cmp =
-        app ? exceeds(in.judged, in.twins, s.hi, s.lo, s.x, pore, "pore A/A0") : Comparison{Verdict::NotApplicable, "-", 0, "-"};
+        app ? exceeds(in.judged, in.twins, s.hi, s.lo, s.x, pore, "pore A/A0") : Comparison{Verdict::NotApplicable, "-", "-"};
     rec.add("claim", claim_text(in.ref, 3), subject(it.material + " " + s.at()), cmp.verdict, cmp.text,
             "pore A/A0 higher at higher porosity", kMarginText, "paper conclusion 3");
   });

@@ -138,7 +138,6 @@ Comparison exceeds(const std::vector<CaseRun>& runs, const std::vector<CaseRun>&
   const double res = difference_spread(runs, a, b, x, m);
   const Margin mg = noise_margin(scatter_of(a, x, name), scatter_of(b, x, name), res, step_spread(twins, a, b, x, m));
   cmp.verdict = judge(va - vb, mg);
-  cmp.margin = mg.value;
   cmp.margin_text = margin_text(mg);
   cmp.text = a->variant + " " + fmt(va, 4) + " vs " + b->variant + " " + fmt(vb, 4) + " (" + cmp.margin_text + ": " +
              cmp.verdict.text() + ")";

@@ -55,7 +55,6 @@ extern const char* const kMarginText;
 struct Comparison {
   Verdict verdict;
   std::string text;
-  double margin = 0;
   std::string margin_text;  // margin_text() of its margin
 };
 // "margin 0.0035", or "no noise measured" (judge() then gives INCONCLUSIVE).
